@@ -1,0 +1,126 @@
+cmake_minimum_required(VERSION 3.16)
+project(coder LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+set(CODER_ROS_DEPS
+  roscpp rosbag std_msgs std_srvs sensor_msgs geometry_msgs visualization_msgs
+  tf2 tf2_ros cv_bridge image_transport)
+find_package(catkin REQUIRED COMPONENTS ${CODER_ROS_DEPS} message_generation)
+find_package(Torch REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+add_message_files(FILES
+  Action.msg ArmState.msg Transition.msg PackedBatch.msg ReplayStats.msg
+  PolicyWeights.msg TrainingStats.msg EpisodeResult.msg)
+add_service_files(FILES
+  Step.srv Reset.srv Stop.srv ClearError.srv Insert.srv Sample.srv Stats.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime ${CODER_ROS_DEPS})
+
+# ---------------------------------------------------------------------------
+# ROS-free libraries. They see only include/ and their own dependencies: no
+# catkin include directories and no generated message headers, so a ROS
+# include there fails to build where catkin's headers live outside /usr, and
+# the ros_free_sources test rejects it everywhere.
+set(CODER_INCLUDE ${PROJECT_SOURCE_DIR}/include)
+
+add_library(coder_core
+  src/core/action.cpp
+  src/core/coder_config.cpp
+  src/core/yaml_reader.cpp)
+target_include_directories(coder_core PUBLIC ${CODER_INCLUDE})
+target_link_libraries(coder_core PUBLIC yaml-cpp)
+
+add_library(coder_learning
+  src/learning/torch_runtime.cpp)
+target_link_libraries(coder_learning PUBLIC coder_core PRIVATE ${TORCH_LIBRARIES})
+
+add_library(coder_replay
+  src/replay/crc32c.cpp)
+target_link_libraries(coder_replay PUBLIC coder_core)
+
+add_library(coder_sim
+  src/sim/mujoco_model.cpp)
+target_link_libraries(coder_sim PUBLIC coder_core mujoco::mujoco)
+
+add_library(coder_xarm
+  src/xarm/frame_codec.cpp)
+target_link_libraries(coder_xarm PUBLIC coder_core)
+
+add_library(coder_teleop
+  src/teleop/joystick_state.cpp)
+target_link_libraries(coder_teleop PUBLIC coder_core)
+
+# ---------------------------------------------------------------------------
+# The only library that includes ROS headers: message <-> core conversions.
+add_library(coder_ros
+  src/ros/conversions.cpp)
+target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+target_link_libraries(coder_ros PUBLIC
+  coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop ${catkin_LIBRARIES})
+add_dependencies(coder_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  function(coder_gtest name)
+    catkin_add_gtest(${name} ${ARGN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${name} gtest_main)
+  endfunction()
+
+  coder_gtest(test_core test/core/test_action.cpp test/core/test_yaml_reader.cpp
+    test/core/test_coder_config.cpp)
+  target_link_libraries(test_core coder_core)
+
+  coder_gtest(test_learning test/learning/test_torch_runtime.cpp)
+  target_link_libraries(test_learning coder_learning)
+
+  coder_gtest(test_replay test/replay/test_crc32c.cpp)
+  target_link_libraries(test_replay coder_replay)
+
+  coder_gtest(test_sim test/sim/test_mujoco_model.cpp)
+  target_link_libraries(test_sim coder_sim)
+
+  coder_gtest(test_xarm test/xarm/test_frame_codec.cpp)
+  target_link_libraries(test_xarm coder_xarm)
+
+  coder_gtest(test_teleop test/teleop/test_joystick_state.cpp)
+  target_link_libraries(test_teleop coder_teleop)
+
+  coder_gtest(test_ros_messages test/ros/test_messages.cpp)
+  target_link_libraries(test_ros_messages coder_ros)
+
+  add_rostest_gtest(test_robot_description test/rostest/robot_description.test
+    test/rostest/test_robot_description.cpp)
+  target_link_libraries(test_robot_description coder_ros Eigen3::Eigen)
+
+  # Source checks that run with every test command.
+  add_test(NAME ros_free_sources
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_ros_free.sh ${PROJECT_SOURCE_DIR})
+  find_program(CLANG_FORMAT_PROGRAM clang-format)
+  if(CLANG_FORMAT_PROGRAM)
+    add_test(NAME clang_format
+      COMMAND ${PROJECT_SOURCE_DIR}/scripts/lint.sh --format-only
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+endif()

@@ -1,0 +1,43 @@
+# coder: one command each to install, build, test and (once the nodes exist) train.
+#   make test    install dependencies if needed, build, run every test
+#   make build   install dependencies if needed, build the package
+#   make lint    clang-format check + clang-tidy naming checks
+#   make format  reformat the sources in place
+# Every target is idempotent; with nothing changed each returns in seconds.
+
+SHELL := /bin/bash
+# catkin and ROS tools need Debian's python3, not a pyenv shim earlier on PATH.
+export PATH := /usr/bin:/bin:$(PATH)
+export ROS_HOSTNAME ?= 127.0.0.1
+export ROS_MASTER_URI ?= http://127.0.0.1:11311
+export CCACHE_DIR ?= $(CURDIR)/.cache/ccache
+
+WS := $(CURDIR)/catkin_ws
+JOBS ?= 2
+BUILD_TYPE ?= RelWithDebInfo
+# Extra CMake arguments, e.g. CATKIN_ARGS=-DTorch_DIR=/opt/libtorch/share/cmake/Torch
+CATKIN_ARGS ?=
+CATKIN_MAKE := cd $(WS) && catkin_make -j$(JOBS) \
+	-DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+	-DCATKIN_ENABLE_TESTING=ON $(CATKIN_ARGS)
+
+.PHONY: deps build test lint format clean
+
+deps:
+	@scripts/install_deps.sh
+
+build: deps
+	+$(CATKIN_MAKE)
+
+test: build
+	+$(CATKIN_MAKE) tests
+	@scripts/run_tests.sh $(WS)/build
+
+lint: build
+	@scripts/lint.sh
+
+format:
+	@scripts/lint.sh --fix
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel $(WS)/logs

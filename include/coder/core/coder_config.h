@@ -1,0 +1,103 @@
+#pragma once
+
+#include <string>
+
+namespace coder {
+namespace core {
+
+class YamlReader;
+
+/// What the agent sees: both cameras stacked on channels.
+struct ObservationConfig {
+  int image_size = 100;  ///< [px] side of each square camera image
+  int crop_size = 84;    ///< [px] random crop for updates, center crop for acting
+  int cameras = 2;       ///< RGB cameras stacked on channels (3 channels each)
+};
+
+/// Convolutional encoder shared by actor and critic.
+struct EncoderConfig {
+  int conv_layers = 4;   ///< 3x3 convolutions; the first has stride 2, the rest 1
+  int filters = 32;      ///< channels of every convolution
+  int feature_dim = 50;  ///< output of Linear + LayerNorm
+};
+
+struct ActorConfig {
+  int hidden_dim = 1024;
+  double log_std_min = -10.0;  ///< lower bound of the squashed log standard deviation
+  double log_std_max = 2.0;    ///< upper bound (the paper's real-robot runs used 0)
+};
+
+struct CriticConfig {
+  int hidden_dim = 1024;
+};
+
+/// Soft Actor-Critic schedule and optimisers.
+struct SacConfig {
+  int batch_size = 128;
+  double discount = 0.99;
+  double init_temperature = 0.1;
+  double actor_lr = 1e-3;
+  double actor_beta1 = 0.9;
+  double critic_lr = 1e-3;
+  double critic_beta1 = 0.9;
+  double alpha_lr = 1e-4;
+  double alpha_beta1 = 0.5;
+  double critic_tau = 0.01;       ///< Polyak rate of the critic heads' targets
+  double encoder_tau = 0.05;      ///< Polyak rate of the target encoder
+  int actor_update_every = 2;     ///< [updates]
+  int target_update_every = 2;    ///< [updates]
+  double updates_per_step = 1.0;  ///< update-to-data ratio
+  int warmup_steps = 0;           ///< [env steps] of uniform random actions before acting
+};
+
+/// Contrastive (InfoNCE) pre-training of the encoder on demo frames.
+struct PretrainConfig {
+  bool enabled = true;
+  int iterations = 1600;
+  int batch_size = 128;
+  double lr = 1e-3;
+  double key_tau = 0.05;  ///< EMA rate of the key encoder
+};
+
+/// Behaviour cloning baseline: MSE between demo actions and tanh(mu).
+struct BcConfig {
+  int epochs = 200;
+  int batch_size = 128;
+  double lr = 1e-3;
+};
+
+struct ReplayConfig {
+  int capacity = 100000;       ///< [transitions]; demos are never evicted
+  double demo_fraction = 0.0;  ///< share of demos per batch; 0 samples uniformly
+};
+
+struct AugmentationConfig {
+  bool random_crop = true;
+};
+
+/// The whole algorithm: one set of hyperparameters for every task.
+struct CoderConfig {
+  std::string device = "cpu";  ///< cpu | cuda
+  int seed = 0;
+  int threads = 2;  ///< intra-op threads of the learner
+  ObservationConfig observation;
+  EncoderConfig encoder;
+  ActorConfig actor;
+  CriticConfig critic;
+  SacConfig sac;
+  PretrainConfig pretrain;
+  BcConfig bc;
+  ReplayConfig replay;
+  AugmentationConfig augmentation;
+
+  /// Loads a file like config/coder.yaml; absent keys keep the defaults.
+  /// @throws ConfigError naming the file and key for unknown keys, wrong types,
+  ///         out-of-range values and inconsistent combinations.
+  static CoderConfig load(const std::string& path);
+
+  /// Same as load() on an already parsed document; calls reader.finish().
+  static CoderConfig parse(const YamlReader& reader);
+};
+
+}  // namespace core
+}  // namespace coder

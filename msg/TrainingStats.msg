@@ -1,0 +1,13 @@
+# Learner metrics, published every few updates (plot with rqt_plot).
+Header header
+uint64 updates               # SAC updates so far
+uint64 env_steps             # environment steps stored in the replay buffer
+string phase                 # "waiting_for_demos", "pretraining", "training" or "bc"
+float32 critic_loss          # mean squared TD error of both Q heads
+float32 actor_loss           # alpha * log pi - min Q
+float32 alpha                # SAC temperature
+float32 entropy              # estimated policy entropy [nats]
+float32 mean_q               # mean Q of the sampled batch
+float32 contrastive_loss     # InfoNCE loss (pre-training only, NaN otherwise)
+float32 contrastive_accuracy # share of anchors whose positive scores highest [0, 1]
+float32 updates_per_second   # [1/s] measured over the last publication period

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Runs every registered test (gtest units, rostest integration tests with their
+# own master on 127.0.0.1, source checks) with ctest and exits non-zero when any
+# test fails or crashes. Usage: scripts/run_tests.sh <catkin build dir>
+set -euo pipefail
+build=${1:?usage: run_tests.sh <catkin build dir>}
+export PATH=/usr/bin:/bin:$PATH
+export ROS_HOSTNAME=127.0.0.1 ROS_IP=127.0.0.1
+export ROS_MASTER_URI=${ROS_MASTER_URI:-http://127.0.0.1:11311}
+export ROS_LOG_DIR=$build/ros_log
+export ROS_HOME=$build/ros_home
+# Stale results from a previous run must not mask this one.
+rm -rf "$build/test_results"
+cd "$build"
+ctest --output-on-failure --timeout 900 "$@" -j"${CTEST_JOBS:-2}"

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include "coder/core/coder_config.h"
+#include "coder/core/error.h"
+#include "coder/core/yaml_reader.h"
+
+namespace coder {
+namespace core {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    CoderConfig::parse(YamlReader::fromString(yaml, "coder.yaml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
+  const CoderConfig c = CoderConfig::load(std::string(CODER_SOURCE_DIR) + "/config/coder.yaml");
+  const CoderConfig d;
+  EXPECT_EQ(c.observation.image_size, 100);
+  EXPECT_EQ(c.observation.crop_size, 84);
+  EXPECT_EQ(c.encoder.filters, 32);
+  EXPECT_EQ(c.encoder.feature_dim, 50);
+  EXPECT_EQ(c.sac.batch_size, 128);
+  EXPECT_DOUBLE_EQ(c.sac.critic_tau, 0.01);
+  EXPECT_DOUBLE_EQ(c.sac.encoder_tau, 0.05);
+  EXPECT_DOUBLE_EQ(c.sac.alpha_beta1, 0.5);
+  EXPECT_EQ(c.pretrain.iterations, 1600);
+  EXPECT_EQ(c.replay.capacity, 100000);
+  // The file and the struct defaults must not drift apart.
+  EXPECT_EQ(c.actor.hidden_dim, d.actor.hidden_dim);
+  EXPECT_DOUBLE_EQ(c.sac.init_temperature, d.sac.init_temperature);
+  EXPECT_EQ(c.bc.epochs, d.bc.epochs);
+}
+
+TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {
+  const std::string e = errorOf("sac:\n  critic_taux: 0.1\n");
+  EXPECT_NE(e.find("coder.yaml: unknown key 'sac.critic_taux'"), std::string::npos) << e;
+}
+
+TEST(CoderConfig, RejectsOutOfRangeValues) {
+  EXPECT_NE(errorOf("sac:\n  discount: 1.5\n").find("key 'sac.discount'"), std::string::npos);
+  EXPECT_NE(errorOf("replay:\n  capacity: 0\n").find("key 'replay.capacity'"), std::string::npos);
+  EXPECT_NE(errorOf("device: gpu\n").find("not one of: cpu, cuda"), std::string::npos);
+}
+
+TEST(CoderConfig, RejectsInconsistentCombinations) {
+  EXPECT_NE(errorOf("observation:\n  image_size: 64\n  crop_size: 84\n")
+                .find("'observation.crop_size': 84 is larger than image_size 64"),
+            std::string::npos);
+  EXPECT_NE(errorOf("actor:\n  log_std_min: 2\n  log_std_max: 0\n").find("must be below"),
+            std::string::npos);
+  EXPECT_NE(errorOf("observation:\n  crop_size: 16\n  image_size: 16\nencoder:\n  conv_layers: 8\n")
+                .find("leave no pixels"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace core
+}  // namespace coder
