@@ -44,12 +44,18 @@ set(CODER_INCLUDE ${PROJECT_SOURCE_DIR}/include)
 
 add_library(coder_core
   src/core/action.cpp
+  src/core/atomic_file.cpp
   src/core/coder_config.cpp
   src/core/yaml_reader.cpp)
 target_include_directories(coder_core PUBLIC ${CODER_INCLUDE})
 target_link_libraries(coder_core PUBLIC yaml-cpp)
 
 add_library(coder_learning
+  src/learning/image_crop.cpp
+  src/learning/networks.cpp
+  src/learning/policy.cpp
+  src/learning/policy_archive.cpp
+  src/learning/sac_agent.cpp
   src/learning/torch_runtime.cpp)
 target_link_libraries(coder_learning PUBLIC coder_core PRIVATE ${TORCH_LIBRARIES})
 
@@ -68,6 +74,11 @@ target_link_libraries(coder_xarm PUBLIC coder_core)
 add_library(coder_teleop
   src/teleop/joystick_state.cpp)
 target_link_libraries(coder_teleop PUBLIC coder_core)
+
+# ---------------------------------------------------------------------------
+# Tools: benchmarks and small command-line programs.
+add_executable(coder_policy_act src/tools/policy_act.cpp)
+target_link_libraries(coder_policy_act coder_learning)
 
 # ---------------------------------------------------------------------------
 # The only library that includes ROS headers: message <-> core conversions.
@@ -92,8 +103,12 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_coder_config.cpp)
   target_link_libraries(test_core coder_core)
 
-  coder_gtest(test_learning test/learning/test_torch_runtime.cpp)
-  target_link_libraries(test_learning coder_learning)
+  coder_gtest(test_learning test/learning/test_torch_runtime.cpp
+    test/learning/test_image_crop.cpp test/learning/test_sac_agent.cpp)
+  target_link_libraries(test_learning coder_learning ${TORCH_LIBRARIES})
+  target_compile_definitions(test_learning PRIVATE
+    CODER_POLICY_TOOL="$<TARGET_FILE:coder_policy_act>")
+  add_dependencies(test_learning coder_policy_act)
 
   coder_gtest(test_replay test/replay/test_crc32c.cpp)
   target_link_libraries(test_replay coder_replay)

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace coder {
+namespace learning {
+
+/// A deployed policy: the encoder convs and the actor exported by
+/// SacAgent::exportPolicy, acting deterministically (tanh of the mean) on the
+/// center crop. This is what an actor process loads.
+class Policy {
+ public:
+  /// @throws Error naming `source` when the bytes are corrupt or of another format.
+  static Policy fromBytes(const std::vector<std::uint8_t>& bytes, const std::string& source);
+  /// @throws Error naming the file.
+  static Policy fromFile(const std::string& path);
+
+  ~Policy();
+  Policy(Policy&& other) noexcept;
+  Policy& operator=(Policy&& other) noexcept;
+
+  /// @throws InvalidInput when obs is not channels x image_size x image_size bytes.
+  std::array<float, 4> act(const std::vector<std::uint8_t>& obs);
+
+  std::uint64_t version() const;
+  int imageSize() const;
+  int channels() const;
+
+ private:
+  struct Impl;
+  explicit Policy(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace learning
+}  // namespace coder

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coder/core/coder_config.h"
+#include "coder/learning/batch.h"
+
+namespace coder {
+namespace learning {
+
+/// Named scalars an update returns for the caller to log.
+using Metrics = std::map<std::string, double>;
+
+/// The CoDER agent: a conv encoder shared by a tanh-Gaussian actor and twin
+/// critics (with target copies), trained by Soft Actor-Critic on random crops,
+/// with contrastive (InfoNCE) pre-training of the encoder and a behaviour
+/// cloning step for the BC baseline. LibTorch stays behind this header.
+///
+/// Observations are uint8 C x H x W with C = 3 * cameras and H = W =
+/// observation.image_size; they are cropped to observation.crop_size here.
+class SacAgent {
+ public:
+  static constexpr int kActionDim = 4;
+  using ActionArray = std::array<float, kActionDim>;
+
+  /// Builds the networks with orthogonal / delta-orthogonal initialisation,
+  /// seeded by config.seed. @throws ConfigError for device cuda without CUDA.
+  explicit SacAgent(const core::CoderConfig& config);
+  ~SacAgent();
+  SacAgent(const SacAgent&) = delete;
+  SacAgent& operator=(const SacAgent&) = delete;
+
+  /// Action for one observation (center crop). eval: tanh(mean); otherwise a
+  /// sample of the policy. @throws InvalidInput for a wrong size.
+  ActionArray act(const std::vector<std::uint8_t>& obs, bool eval);
+
+  /// min(Q1, Q2) of an action on the center crop of one observation.
+  double criticValue(const std::vector<std::uint8_t>& obs, const ActionArray& action);
+
+  /// One SAC update (critic every call; actor, temperature and targets on
+  /// their schedule). Metrics: critic_loss, mean_q, and on actor steps
+  /// actor_loss, alpha, entropy, alpha_loss.
+  /// @throws InvalidInput when the batch is malformed or holds NaN/inf, or a
+  ///         loss is not finite; the weights are then left untouched.
+  Metrics update(const Batch& batch);
+
+  /// One contrastive iteration on a batch of frames (only `obs` is used):
+  /// anchor and positive are two random crops of each frame, scored q^T W k
+  /// against an EMA key encoder. Metrics: contrastive_loss,
+  /// contrastive_accuracy (share of anchors whose positive scores highest).
+  Metrics pretrainStep(const Batch& frames);
+
+  /// Ends pre-training: the bilinear W is dropped and the target encoder
+  /// keeps the EMA key weights, as in the method.
+  void finishPretraining();
+
+  /// One behaviour cloning step: MSE between tanh(mu) and the batch actions,
+  /// training the actor and its encoder. Metrics: bc_loss.
+  Metrics behaviourCloningStep(const Batch& batch);
+
+  /// Everything needed to resume (networks, targets, optimisers, temperature,
+  /// counters, RNG-free), written to a temporary file and renamed.
+  void save(const std::string& path) const;
+
+  /// Restores a save(). @throws Error naming the file and what did not match
+  /// (a configuration field, a missing entry) or that it is corrupt.
+  void load(const std::string& path);
+
+  /// Compact policy (encoder convs + actor) that a Policy loads.
+  std::vector<std::uint8_t> exportPolicy(std::uint64_t version) const;
+
+  std::int64_t updates() const;
+  std::int64_t pretrainIterations() const;
+  bool pretrained() const;
+  double alpha() const;
+  const core::CoderConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace learning
+}  // namespace coder

@@ -1,0 +1,268 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <numeric>
+
+#include "coder/core/atomic_file.h"
+#include "coder/core/error.h"
+#include "coder/learning/policy.h"
+#include "coder/learning/sac_agent.h"
+#include "coder/learning/torch_runtime.h"
+#include "tiny_task.h"
+
+namespace coder {
+namespace learning {
+namespace {
+
+using testing::DotBandit;
+using testing::dotFrame;
+using testing::tinyConfig;
+
+class SacAgentTest : public ::testing::Test {
+ protected:
+  void SetUp() override { TorchRuntime::configure(2); }
+  std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/coder_" + name; }
+};
+
+TEST_F(SacAgentTest, LearnsTheRewardedActionOnAPixelBandit) {
+  SacAgent agent(tinyConfig(1));
+  DotBandit task(32, 5);
+  const auto left = task.frame(false);
+  const auto right = task.frame(true);
+  const SacAgent::ActionArray go_left{-0.8F, 0, 0, 0};
+  const SacAgent::ActionArray go_right{0.8F, 0, 0, 0};
+  for (int i = 0; i < 400; ++i) {
+    agent.update(task.batch(32));
+  }
+  // The critic ranks the rewarded action above the other in both states...
+  EXPECT_GT(agent.criticValue(right, go_right), agent.criticValue(right, go_left) + 0.3);
+  EXPECT_GT(agent.criticValue(left, go_left), agent.criticValue(left, go_right) + 0.3);
+  // ...and the deterministic policy points at the dot.
+  int correct = 0;
+  for (int i = 0; i < 20; ++i) {
+    const bool r = i % 2 == 0;
+    correct += (agent.act(task.frame(r), true)[0] > 0.0F) == r ? 1 : 0;
+  }
+  EXPECT_GE(correct, 19);
+}
+
+TEST_F(SacAgentTest, ContrastivePretrainingLearnsToMatchCropsOfTheSameFrame) {
+  SacAgent agent(tinyConfig(2));
+  // 64 distinct frames: dot position and colour vary.
+  std::vector<std::vector<std::uint8_t>> frames;
+  for (int i = 0; i < 64; ++i) {
+    frames.push_back(dotFrame(32, 2 + (i * 5) % 22, 2 + (i * 11) % 22, i % 3));
+  }
+  std::mt19937 rng(4);
+  auto batch = [&] {
+    Batch b;
+    b.size = 32;
+    b.channels = 6;
+    b.height = b.width = 32;
+    std::vector<int> idx(frames.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::shuffle(idx.begin(), idx.end(), rng);
+    for (int i = 0; i < b.size; ++i) {
+      b.obs.insert(b.obs.end(), frames[idx[i]].begin(), frames[idx[i]].end());
+    }
+    return b;
+  };
+  double first_loss = 0;
+  double last_loss = 0;
+  double last_accuracy = 0;
+  const int iterations = 250;
+  for (int i = 0; i < iterations; ++i) {
+    const Metrics m = agent.pretrainStep(batch());
+    if (i == 0) {
+      first_loss = m.at("contrastive_loss");
+    }
+    if (i >= iterations - 20) {  // average of the last 20
+      last_loss += m.at("contrastive_loss") / 20.0;
+      last_accuracy += m.at("contrastive_accuracy") / 20.0;
+    }
+  }
+  EXPECT_LT(last_loss, 0.5 * first_loss) << "first " << first_loss << ", last " << last_loss;
+  EXPECT_GT(last_accuracy, 0.5) << "chance is 1/32";
+  EXPECT_EQ(agent.pretrainIterations(), iterations);
+  agent.finishPretraining();
+  EXPECT_TRUE(agent.pretrained());
+  EXPECT_THROW(agent.pretrainStep(batch()), Error);
+}
+
+TEST_F(SacAgentTest, BehaviourCloningFitsTheDemoActions) {
+  SacAgent agent(tinyConfig(3));
+  DotBandit task(32, 9);
+  Batch demos;
+  demos.size = 32;
+  demos.channels = 6;
+  demos.height = demos.width = 32;
+  for (int i = 0; i < demos.size; ++i) {
+    const bool right = i % 2 == 0;
+    const auto f = task.frame(right);
+    demos.obs.insert(demos.obs.end(), f.begin(), f.end());
+    demos.actions.insert(demos.actions.end(),
+                         {right ? 0.7F : -0.7F, 0.2F, right ? -0.5F : 0.5F, right ? 1.0F : -1.0F});
+  }
+  double loss = 0;
+  for (int i = 0; i < 300; ++i) {
+    loss = agent.behaviourCloningStep(demos).at("bc_loss");
+  }
+  EXPECT_LT(loss, 0.01);
+  const auto a = agent.act(task.frame(true), true);
+  EXPECT_NEAR(a[0], 0.7F, 0.15F);
+  EXPECT_NEAR(a[2], -0.5F, 0.15F);
+}
+
+TEST_F(SacAgentTest, CheckpointRoundTripReproducesOutputsBitForBit) {
+  DotBandit task(32, 11);
+  SacAgent a(tinyConfig(4));
+  for (int i = 0; i < 5; ++i) {
+    a.update(task.batch(16));
+  }
+  const std::string path = tempPath("checkpoint.pt");
+  a.save(path);
+  SacAgent b(tinyConfig(5));  // different initial weights
+  const auto obs = task.frame(true);
+  ASSERT_NE(a.act(obs, true), b.act(obs, true));
+  b.load(path);
+  EXPECT_EQ(a.act(obs, true), b.act(obs, true));
+  EXPECT_EQ(a.criticValue(obs, {0.1F, 0.2F, 0.3F, 0.4F}),
+            b.criticValue(obs, {0.1F, 0.2F, 0.3F, 0.4F}));
+  EXPECT_EQ(b.updates(), 5);
+  EXPECT_EQ(a.alpha(), b.alpha());
+  // Training goes on from the restored optimiser state.
+  EXPECT_NO_THROW(b.update(task.batch(16)));
+  EXPECT_EQ(b.updates(), 6);
+}
+
+TEST_F(SacAgentTest, CheckpointErrorsNameTheFileAndTheMismatch) {
+  SacAgent a(tinyConfig(4));
+  const std::string path = tempPath("mismatch.pt");
+  a.save(path);
+  core::CoderConfig other = tinyConfig(4);
+  other.encoder.filters = 16;
+  SacAgent b(other);
+  try {
+    b.load(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("encoder.filters is 8 in the file but 16"),
+              std::string::npos)
+        << e.what();
+  }
+  const std::string corrupt = tempPath("corrupt.pt");
+  core::AtomicFile::write(corrupt, "definitely not a checkpoint");
+  try {
+    a.load(corrupt);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(corrupt + ": corrupt"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(a.load(tempPath("does_not_exist.pt")), Error);
+  // A policy is not a checkpoint.
+  const auto policy = a.exportPolicy(1);
+  const std::string policy_path = tempPath("policy_as_ckpt.pt");
+  core::AtomicFile::write(policy_path, std::string(policy.begin(), policy.end()));
+  try {
+    a.load(policy_path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("format 'coder-policy-1', expected 'coder-checkpoint-1'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(SacAgentTest, PolicyExportActsIdenticallyInAFreshProcess) {
+  DotBandit task(32, 13);
+  SacAgent agent(tinyConfig(6));
+  for (int i = 0; i < 3; ++i) {
+    agent.update(task.batch(16));
+  }
+  const auto bytes = agent.exportPolicy(42);
+  const std::string policy_path = tempPath("policy.pt");
+  core::AtomicFile::write(policy_path, std::string(bytes.begin(), bytes.end()));
+  const auto obs = task.frame(false);
+  const std::string obs_path = tempPath("obs.raw");
+  core::AtomicFile::write(obs_path, std::string(obs.begin(), obs.end()));
+
+  Policy policy = Policy::fromFile(policy_path);
+  EXPECT_EQ(policy.version(), 42U);
+  const auto expected = agent.act(obs, true);
+  EXPECT_EQ(policy.act(obs), expected);
+
+  const std::string command = std::string(CODER_POLICY_TOOL) + " " + policy_path + " " + obs_path;
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::array<float, 4> fresh{};
+  unsigned long long version = 0;
+  const int read = std::fscanf(pipe, "version %llu action %a %a %a %a", &version, &fresh[0],
+                               &fresh[1], &fresh[2], &fresh[3]);
+  EXPECT_EQ(pclose(pipe), 0);
+  ASSERT_EQ(read, 5) << command;
+  EXPECT_EQ(version, 42U);
+  EXPECT_EQ(fresh, expected);
+}
+
+TEST_F(SacAgentTest, NanInABatchIsRefusedAndWeightsStayUntouched) {
+  DotBandit task(32, 17);
+  SacAgent agent(tinyConfig(7));
+  const auto obs = task.frame(true);
+  const auto before = agent.act(obs, true);
+  Batch bad = task.batch(8);
+  bad.rewards[3] = std::numeric_limits<float>::quiet_NaN();
+  try {
+    agent.update(bad);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("batch.rewards[3] is not finite"), std::string::npos);
+  }
+  bad = task.batch(8);
+  bad.actions[5] = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(agent.update(bad), InvalidInput);
+  // Finite inputs whose loss overflows: refused before any optimiser step.
+  bad = task.batch(8);
+  bad.rewards.assign(8, 3e38F);
+  try {
+    agent.update(bad);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("critic loss is not finite"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(agent.act(obs, true), before);
+  EXPECT_EQ(agent.updates(), 0);
+}
+
+TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {
+  SacAgent agent(tinyConfig(8));
+  DotBandit task(32, 19);
+  Batch b = task.batch(4);
+  b.channels = 3;
+  try {
+    agent.update(b);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 6 x 32 x 32 (channels x height x width), got "
+                                         "3 x 32 x 32"),
+              std::string::npos)
+        << e.what();
+  }
+  b = task.batch(4);
+  b.next_obs.resize(10);
+  EXPECT_THROW(agent.update(b), InvalidInput);
+  try {
+    agent.act(std::vector<std::uint8_t>(100), true);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("got 100"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace learning
+}  // namespace coder
