@@ -79,6 +79,8 @@ target_link_libraries(coder_teleop PUBLIC coder_core)
 # Tools: benchmarks and small command-line programs.
 add_executable(coder_policy_act src/tools/policy_act.cpp)
 target_link_libraries(coder_policy_act coder_learning)
+add_executable(coder_bench_learner src/tools/bench_learner.cpp)
+target_link_libraries(coder_bench_learner coder_learning)
 
 # ---------------------------------------------------------------------------
 # The only library that includes ROS headers: message <-> core conversions.

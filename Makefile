@@ -41,3 +41,9 @@ format:
 
 clean:
 	rm -rf $(WS)/build $(WS)/devel $(WS)/logs
+
+# Learner throughput: coder's LibTorch agent and the plain PyTorch version of
+# the same architecture, side by side; ends with `ratio: X` (SAC updates/s).
+.PHONY: bench-learner
+bench-learner: build
+	@scripts/bench_learner.sh $(WS)
