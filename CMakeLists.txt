@@ -46,6 +46,7 @@ add_library(coder_core
   src/core/action.cpp
   src/core/atomic_file.cpp
   src/core/coder_config.cpp
+  src/core/transition.cpp
   src/core/yaml_reader.cpp)
 target_include_directories(coder_core PUBLIC ${CODER_INCLUDE})
 target_link_libraries(coder_core PUBLIC yaml-cpp)
@@ -60,7 +61,9 @@ add_library(coder_learning
 target_link_libraries(coder_learning PUBLIC coder_core PRIVATE ${TORCH_LIBRARIES})
 
 add_library(coder_replay
-  src/replay/crc32c.cpp)
+  src/replay/crc32c.cpp
+  src/replay/replay_buffer.cpp
+  src/replay/segment_log.cpp)
 target_link_libraries(coder_replay PUBLIC coder_core)
 
 add_library(coder_sim
@@ -112,7 +115,7 @@ if(CATKIN_ENABLE_TESTING)
     CODER_POLICY_TOOL="$<TARGET_FILE:coder_policy_act>")
   add_dependencies(test_learning coder_policy_act)
 
-  coder_gtest(test_replay test/replay/test_crc32c.cpp)
+  coder_gtest(test_replay test/replay/test_crc32c.cpp test/replay/test_replay_buffer.cpp)
   target_link_libraries(test_replay coder_replay)
 
   coder_gtest(test_sim test/sim/test_mujoco_model.cpp)

@@ -13,14 +13,16 @@
 
 namespace {
 
+using coder::core::Batch;
+
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-coder::learning::Batch randomBatch(const coder::core::CoderConfig& c, int n, std::mt19937* rng) {
-  coder::learning::Batch b;
+Batch randomBatch(const coder::core::CoderConfig& c, int n, std::mt19937* rng) {
+  Batch b;
   b.size = n;
   b.channels = 3 * c.observation.cameras;
   b.height = b.width = c.observation.image_size;

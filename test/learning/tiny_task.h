@@ -5,11 +5,13 @@
 #include <random>
 #include <vector>
 
+#include "coder/core/batch.h"
 #include "coder/core/coder_config.h"
-#include "coder/learning/batch.h"
 
 namespace coder {
 namespace learning {
+using core::Batch;
+
 namespace testing {
 
 /// A small network on 2 cameras of 32 x 32 px, so that tests run in seconds.

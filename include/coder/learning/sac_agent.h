@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "coder/core/batch.h"
 #include "coder/core/coder_config.h"
-#include "coder/learning/batch.h"
 
 namespace coder {
 namespace learning {
@@ -23,6 +23,8 @@ using Metrics = std::map<std::string, double>;
 ///
 /// Observations are uint8 C x H x W with C = 3 * cameras and H = W =
 /// observation.image_size; they are cropped to observation.crop_size here.
+using core::Batch;
+
 class SacAgent {
  public:
   static constexpr int kActionDim = 4;

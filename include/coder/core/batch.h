@@ -4,7 +4,7 @@
 #include <vector>
 
 namespace coder {
-namespace learning {
+namespace core {
 
 /// A batch of transitions as the replay buffer samples them: uncropped uint8
 /// images (both cameras stacked on channels), batch-major arrays.
@@ -18,6 +18,7 @@ struct Batch {
   std::vector<float> actions;           ///< N x action_dim, each in [-1, 1]
   std::vector<float> rewards;           ///< N
   std::vector<std::uint8_t> terminals;  ///< N, 1 = no bootstrapping from next_obs
+  std::vector<std::uint8_t> is_demo;    ///< N, 1 = demonstration (may be empty)
 
   std::size_t imageBytes() const {
     return static_cast<std::size_t>(channels) * static_cast<std::size_t>(height) *
@@ -25,5 +26,5 @@ struct Batch {
   }
 };
 
-}  // namespace learning
+}  // namespace core
 }  // namespace coder

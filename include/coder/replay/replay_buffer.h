@@ -1,0 +1,100 @@
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <shared_mutex>
+#include <string>
+#include <vector>
+
+#include "coder/core/batch.h"
+#include "coder/core/transition.h"
+#include "coder/replay/segment_log.h"
+
+namespace coder {
+namespace replay {
+
+struct ReplayOptions {
+  std::string directory;                  ///< holds the log segments; created if missing
+  std::size_t capacity = 100000;          ///< [transitions]; only online ones are evicted
+  double demo_fraction = 0.0;             ///< default share of demos per batch; 0 = uniform
+  std::size_t segment_bytes = 64U << 20;  ///< [bytes] per segment file
+  int channels = 6;                       ///< expected image layout of every transition
+  int height = 100;                       ///< [px]
+  int width = 100;                        ///< [px]
+};
+
+struct ReplayCounts {
+  std::uint64_t demo_transitions = 0;
+  std::uint64_t online_transitions = 0;
+  std::uint64_t demo_episodes = 0;
+  std::uint64_t online_episodes = 0;
+  std::uint64_t capacity = 0;
+  std::uint64_t disk_bytes = 0;
+  std::uint64_t inserted_total = 0;  ///< acknowledged since this buffer was opened
+};
+
+/// The durable replay buffer: demonstrations are kept forever, online
+/// transitions are evicted oldest first beyond the capacity; every
+/// acknowledged insert is on disk (checksummed, fdatasync'ed) and is restored
+/// when a buffer is opened on the same directory. Thread-safe: samples may run
+/// concurrently with inserts.
+class ReplayBuffer {
+ public:
+  /// Opens (and recovers) the directory. A torn tail is truncated and listed
+  /// in recoveryReport(). @throws StorageError for corrupt or foreign files.
+  explicit ReplayBuffer(ReplayOptions options);
+
+  /// Validates every transition first (nothing is stored if one is invalid),
+  /// then stores all durably. @return the number stored.
+  /// @throws InvalidInput naming the index and field of the first bad one.
+  std::size_t insert(const std::vector<core::Transition>& transitions);
+
+  /// Uniform sample with replacement; `demo_fraction` < 0 uses the configured
+  /// share (0 = uniform over everything). @throws InvalidInput when empty.
+  core::Batch sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const;
+
+  /// Demo frames only (obs of demo transitions), for contrastive pre-training.
+  /// @throws InvalidInput when there are no demos.
+  core::Batch sampleDemoFrames(std::size_t n, std::mt19937_64* rng) const;
+
+  ReplayCounts counts() const;
+  const std::vector<std::string>& recoveryReport() const { return report_; }
+
+  /// The stored demo transitions in insertion order (for export).
+  std::vector<core::Transition> demos() const;
+
+  /// Encodes / decodes one transition as a log record payload.
+  static std::string encode(const core::Transition& t);
+  static core::Transition decode(const std::uint8_t* data, std::size_t size);
+
+ private:
+  struct Entry {
+    std::shared_ptr<const core::Transition> transition;
+    std::uint64_t segment;
+  };
+
+  void add(const std::shared_ptr<const core::Transition>& t, std::uint64_t segment);
+  void evict();
+  void appendTo(core::Batch* batch, const core::Transition& t) const;
+
+  ReplayOptions options_;
+  SegmentLog demo_log_;
+  SegmentLog online_log_;
+  std::vector<std::string> report_;
+
+  mutable std::shared_mutex mutex_;  // guards the in-memory state below
+  std::mutex write_mutex_;           // serialises appends to the logs
+  std::vector<Entry> demos_;
+  std::deque<Entry> online_;
+  std::map<std::uint64_t, std::size_t> online_segment_live_;  // segment -> live entries
+  std::map<std::uint32_t, std::size_t> demo_episodes_;
+  std::map<std::uint32_t, std::size_t> online_episodes_;
+  std::uint64_t inserted_total_ = 0;
+};
+
+}  // namespace replay
+}  // namespace coder

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "coder/core/error.h"
+
+namespace coder {
+namespace replay {
+
+/// The replay log on disk is unreadable: corrupt, of another version, or an
+/// I/O error. The message names the file and, for records, the byte offset.
+class StorageError : public Error {
+ public:
+  explicit StorageError(const std::string& message) : Error(message) {}
+};
+
+/// An append-only log of checksummed records in numbered segment files
+/// `<prefix>-<NNNNNN>.log` inside one directory.
+///
+/// File: 16-byte header (magic "CODERRB", version u32, reserved u32), then
+/// records of u32 payload length, u32 CRC-32C of the payload, payload
+/// (little-endian). append() returns only after fdatasync.
+class SegmentLog {
+ public:
+  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::size_t kHeaderSize = 16;
+  static constexpr std::size_t kRecordHeaderSize = 8;
+  static constexpr std::uint32_t kMaxRecordBytes = 64U << 20;
+
+  /// Called for every intact record during open(), oldest first.
+  using Visitor =
+      std::function<void(std::uint64_t segment, const std::uint8_t* payload, std::size_t size)>;
+
+  /// Creates the directory if needed. Nothing is read until open().
+  SegmentLog(std::string directory, std::string prefix, std::size_t segment_bytes);
+  ~SegmentLog();
+  SegmentLog(const SegmentLog&) = delete;
+  SegmentLog& operator=(const SegmentLog&) = delete;
+
+  /// Reads every segment, calling `visit` per record. A torn last record of
+  /// the newest segment (a crash mid-write) is truncated and described in
+  /// `report`. @throws StorageError naming file and offset for a corrupt or
+  /// truncated record anywhere else, and for a header of another version.
+  void open(const Visitor& visit, std::vector<std::string>* report);
+
+  /// Appends records durably; all land in one segment (a new one is started
+  /// first when the current one is full). @return that segment's number.
+  std::uint64_t append(const std::vector<std::string>& payloads);
+
+  /// Deletes a segment that is not the one being written.
+  void removeSegment(std::uint64_t segment);
+
+  std::uint64_t currentSegment() const { return current_; }
+  std::uint64_t diskBytes() const { return disk_bytes_; }
+
+  /// Path of a segment file.
+  std::string segmentPath(std::uint64_t segment) const;
+
+ private:
+  std::vector<std::uint64_t> listSegments() const;
+  void startSegment(std::uint64_t segment);
+
+  std::string directory_;
+  std::string prefix_;
+  std::size_t segment_bytes_;
+  int fd_ = -1;
+  std::uint64_t current_ = 0;
+  std::uint64_t current_bytes_ = 0;
+  std::uint64_t disk_bytes_ = 0;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> sizes_;  // segment, bytes
+};
+
+}  // namespace replay
+}  // namespace coder

@@ -1,0 +1,255 @@
+#include "coder/replay/replay_buffer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "coder/core/error.h"
+
+namespace coder {
+namespace replay {
+
+namespace {
+
+constexpr std::uint8_t kTransitionRecord = 1;
+constexpr std::size_t kFixedBytes = 36;
+constexpr std::uint8_t kDone = 1, kTerminal = 2, kDemo = 4;
+
+template <typename T>
+void put(std::string* out, T v) {
+  out->append(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+
+template <typename T>
+T get(const std::uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return v;
+}
+
+}  // namespace
+
+std::string ReplayBuffer::encode(const core::Transition& t) {
+  std::string out;
+  out.reserve(kFixedBytes + 2 * t.imageBytes());
+  put<std::uint8_t>(&out, kTransitionRecord);
+  put<std::uint8_t>(&out,
+                    static_cast<std::uint8_t>((t.done ? kDone : 0) | (t.terminal ? kTerminal : 0) |
+                                              (t.is_demo ? kDemo : 0)));
+  put<std::uint16_t>(&out, static_cast<std::uint16_t>(t.channels));
+  put<std::uint16_t>(&out, static_cast<std::uint16_t>(t.height));
+  put<std::uint16_t>(&out, static_cast<std::uint16_t>(t.width));
+  put<std::uint32_t>(&out, t.episode_id);
+  put<std::uint32_t>(&out, t.step);
+  put<float>(&out, t.reward);
+  for (float a : t.action.toArray()) {
+    put<float>(&out, a);
+  }
+  out.append(reinterpret_cast<const char*>(t.obs.data()), t.obs.size());
+  out.append(reinterpret_cast<const char*>(t.next_obs.data()), t.next_obs.size());
+  return out;
+}
+
+core::Transition ReplayBuffer::decode(const std::uint8_t* data, std::size_t size) {
+  if (size < kFixedBytes || data[0] != kTransitionRecord) {
+    throw StorageError("replay record: not a transition record (" + std::to_string(size) +
+                       " bytes)");
+  }
+  core::Transition t;
+  const std::uint8_t flags = data[1];
+  t.done = (flags & kDone) != 0;
+  t.terminal = (flags & kTerminal) != 0;
+  t.is_demo = (flags & kDemo) != 0;
+  t.channels = get<std::uint16_t>(data + 2);
+  t.height = get<std::uint16_t>(data + 4);
+  t.width = get<std::uint16_t>(data + 6);
+  t.episode_id = get<std::uint32_t>(data + 8);
+  t.step = get<std::uint32_t>(data + 12);
+  t.reward = get<float>(data + 16);
+  t.action = {get<float>(data + 20), get<float>(data + 24), get<float>(data + 28),
+              get<float>(data + 32)};
+  const std::size_t bytes = t.imageBytes();
+  if (size != kFixedBytes + 2 * bytes) {
+    throw StorageError("replay record: " + std::to_string(size) + " bytes, expected " +
+                       std::to_string(kFixedBytes + 2 * bytes) + " for its image size");
+  }
+  t.obs.assign(data + kFixedBytes, data + kFixedBytes + bytes);
+  t.next_obs.assign(data + kFixedBytes + bytes, data + size);
+  return t;
+}
+
+ReplayBuffer::ReplayBuffer(ReplayOptions options)
+    : options_(std::move(options)),
+      demo_log_(options_.directory, "demo", options_.segment_bytes),
+      online_log_(options_.directory, "online", options_.segment_bytes) {
+  if (options_.capacity < 1) {
+    throw InvalidInput("replay capacity: must be at least 1 transition");
+  }
+  if (!(options_.demo_fraction >= 0.0 && options_.demo_fraction <= 1.0)) {
+    throw InvalidInput("replay demo_fraction: " + std::to_string(options_.demo_fraction) +
+                       " is outside [0, 1]");
+  }
+  auto visit = [this](std::uint64_t segment, const std::uint8_t* payload, std::size_t size) {
+    add(std::make_shared<const core::Transition>(decode(payload, size)), segment);
+  };
+  demo_log_.open(visit, &report_);
+  online_log_.open(visit, &report_);
+  evict();
+}
+
+void ReplayBuffer::add(const std::shared_ptr<const core::Transition>& t, std::uint64_t segment) {
+  if (t->is_demo) {
+    demos_.push_back({t, segment});
+    ++demo_episodes_[t->episode_id];
+  } else {
+    online_.push_back({t, segment});
+    ++online_segment_live_[segment];
+    ++online_episodes_[t->episode_id];
+  }
+}
+
+void ReplayBuffer::evict() {
+  while (!online_.empty() && demos_.size() + online_.size() > options_.capacity) {
+    const Entry& oldest = online_.front();
+    auto episode = online_episodes_.find(oldest.transition->episode_id);
+    if (--episode->second == 0) {
+      online_episodes_.erase(episode);
+    }
+    --online_segment_live_[oldest.segment];
+    online_.pop_front();
+  }
+  // Segments whose transitions are all evicted go, except the one being written.
+  for (auto it = online_segment_live_.begin(); it != online_segment_live_.end();) {
+    if (it->second == 0 && it->first != online_log_.currentSegment()) {
+      online_log_.removeSegment(it->first);
+      it = online_segment_live_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+std::size_t ReplayBuffer::insert(const std::vector<core::Transition>& transitions) {
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    try {
+      transitions[i].validate(options_.channels, options_.height, options_.width);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("transitions[" + std::to_string(i) + "]: " + e.what() +
+                         "; nothing was stored");
+    }
+  }
+  std::vector<std::string> demo_records;
+  std::vector<std::string> online_records;
+  for (const auto& t : transitions) {
+    (t.is_demo ? demo_records : online_records).push_back(encode(t));
+  }
+  std::lock_guard<std::mutex> write_lock(write_mutex_);
+  const std::uint64_t demo_segment = demo_records.empty() ? 0 : demo_log_.append(demo_records);
+  const std::uint64_t online_segment =
+      online_records.empty() ? 0 : online_log_.append(online_records);
+  std::unique_lock<std::shared_mutex> lock(mutex_);
+  for (const auto& t : transitions) {
+    add(std::make_shared<const core::Transition>(t), t.is_demo ? demo_segment : online_segment);
+  }
+  inserted_total_ += transitions.size();
+  evict();
+  return transitions.size();
+}
+
+void ReplayBuffer::appendTo(core::Batch* batch, const core::Transition& t) const {
+  batch->obs.insert(batch->obs.end(), t.obs.begin(), t.obs.end());
+  batch->next_obs.insert(batch->next_obs.end(), t.next_obs.begin(), t.next_obs.end());
+  const auto a = t.action.toArray();
+  batch->actions.insert(batch->actions.end(), a.begin(), a.end());
+  batch->rewards.push_back(t.reward);
+  batch->terminals.push_back(t.terminal ? 1 : 0);
+  batch->is_demo.push_back(t.is_demo ? 1 : 0);
+}
+
+core::Batch ReplayBuffer::sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  const std::size_t total = demos_.size() + online_.size();
+  if (total == 0) {
+    throw InvalidInput("replay sample: the buffer is empty");
+  }
+  if (n < 1) {
+    throw InvalidInput("replay sample: batch size must be at least 1");
+  }
+  const double fraction = demo_fraction < 0.0 ? options_.demo_fraction : demo_fraction;
+  if (fraction > 1.0) {
+    throw InvalidInput("replay sample: demo_fraction " + std::to_string(fraction) +
+                       " is outside [0, 1]");
+  }
+  core::Batch batch;
+  batch.size = static_cast<int>(n);
+  batch.channels = options_.channels;
+  batch.height = options_.height;
+  batch.width = options_.width;
+  const std::size_t bytes = static_cast<std::size_t>(n) * batch.imageBytes();
+  batch.obs.reserve(bytes);
+  batch.next_obs.reserve(bytes);
+  std::size_t from_demos = 0;
+  if (fraction > 0.0 && !demos_.empty() && !online_.empty()) {
+    from_demos = static_cast<std::size_t>(std::lround(fraction * static_cast<double>(n)));
+  }
+  std::uniform_int_distribution<std::size_t> any(0, total - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t index;
+    if (fraction > 0.0 && !demos_.empty() && !online_.empty()) {
+      index = i < from_demos
+                  ? std::uniform_int_distribution<std::size_t>(0, demos_.size() - 1)(*rng)
+                  : demos_.size() +
+                        std::uniform_int_distribution<std::size_t>(0, online_.size() - 1)(*rng);
+    } else {
+      index = any(*rng);
+    }
+    const core::Transition& t = index < demos_.size() ? *demos_[index].transition
+                                                      : *online_[index - demos_.size()].transition;
+    appendTo(&batch, t);
+  }
+  return batch;
+}
+
+core::Batch ReplayBuffer::sampleDemoFrames(std::size_t n, std::mt19937_64* rng) const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  if (demos_.empty()) {
+    throw InvalidInput("replay demo frames: there are no demonstrations in the buffer");
+  }
+  core::Batch batch;
+  batch.size = static_cast<int>(n);
+  batch.channels = options_.channels;
+  batch.height = options_.height;
+  batch.width = options_.width;
+  std::uniform_int_distribution<std::size_t> pick(0, demos_.size() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::Transition& t = *demos_[pick(*rng)].transition;
+    batch.obs.insert(batch.obs.end(), t.obs.begin(), t.obs.end());
+  }
+  return batch;
+}
+
+ReplayCounts ReplayBuffer::counts() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  ReplayCounts c;
+  c.demo_transitions = demos_.size();
+  c.online_transitions = online_.size();
+  c.demo_episodes = demo_episodes_.size();
+  c.online_episodes = online_episodes_.size();
+  c.capacity = options_.capacity;
+  c.disk_bytes = demo_log_.diskBytes() + online_log_.diskBytes();
+  c.inserted_total = inserted_total_;
+  return c;
+}
+
+std::vector<core::Transition> ReplayBuffer::demos() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  std::vector<core::Transition> out;
+  out.reserve(demos_.size());
+  for (const auto& e : demos_) {
+    out.push_back(*e.transition);
+  }
+  return out;
+}
+
+}  // namespace replay
+}  // namespace coder

@@ -1,0 +1,259 @@
+#include "coder/replay/segment_log.h"
+
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "coder/replay/crc32c.h"
+
+namespace coder {
+namespace replay {
+
+namespace {
+
+constexpr char kMagic[8] = {'C', 'O', 'D', 'E', 'R', 'R', 'B', '\0'};
+
+[[noreturn]] void ioFail(const std::string& path, const std::string& what) {
+  throw StorageError(path + ": " + what + ": " + std::strerror(errno));
+}
+
+void writeAll(int fd, const std::string& path, const char* data, std::size_t size) {
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      ioFail(path, "write failed");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+std::uint32_t readU32(const std::uint8_t* p) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+void putU32(std::string* out, std::uint32_t v) {
+  out->append(reinterpret_cast<const char*>(&v), 4);
+}
+
+void syncDirectory(const std::string& directory) {
+  const int dir = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+}  // namespace
+
+SegmentLog::SegmentLog(std::string directory, std::string prefix, std::size_t segment_bytes)
+    : directory_(std::move(directory)), prefix_(std::move(prefix)), segment_bytes_(segment_bytes) {
+  if (::mkdir(directory_.c_str(), 0755) != 0 && errno != EEXIST) {
+    ioFail(directory_, "cannot create replay directory");
+  }
+}
+
+SegmentLog::~SegmentLog() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+  }
+}
+
+std::string SegmentLog::segmentPath(std::uint64_t segment) const {
+  char name[64];
+  std::snprintf(name, sizeof(name), "%s-%06llu.log", prefix_.c_str(),
+                static_cast<unsigned long long>(segment));
+  return directory_ + "/" + name;
+}
+
+std::vector<std::uint64_t> SegmentLog::listSegments() const {
+  std::vector<std::uint64_t> out;
+  DIR* dir = ::opendir(directory_.c_str());
+  if (dir == nullptr) {
+    ioFail(directory_, "cannot list replay directory");
+  }
+  const std::string head = prefix_ + "-";
+  while (dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.size() == head.size() + 10 && name.compare(0, head.size(), head) == 0 &&
+        name.compare(name.size() - 4, 4, ".log") == 0) {
+      const std::string digits = name.substr(head.size(), 6);
+      if (std::all_of(digits.begin(), digits.end(), ::isdigit)) {
+        out.push_back(std::stoull(digits));
+      }
+    }
+  }
+  ::closedir(dir);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
+  const std::vector<std::uint64_t> segments = listSegments();
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const bool newest = s + 1 == segments.size();
+    const std::string path = segmentPath(segments[s]);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      ioFail(path, "cannot open replay segment");
+    }
+    const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
+    std::size_t keep = data.size();
+    auto torn = [&](std::size_t offset, const std::string& why) {
+      if (!newest) {
+        throw StorageError(path + ": " + why + " at offset " + std::to_string(offset) +
+                           " in a segment that is not the newest; the log is corrupt");
+      }
+      report->push_back(path + ": torn record at offset " + std::to_string(offset) + " (" + why +
+                        ", " + std::to_string(data.size() - offset) +
+                        " bytes), truncated: the last write did not complete");
+      keep = offset;
+    };
+    if (data.size() < kHeaderSize) {
+      torn(0, "incomplete file header");
+    } else {
+      if (std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) {
+        throw StorageError(path + ": not a coder replay segment (bad magic at offset 0)");
+      }
+      const std::uint32_t version = readU32(data.data() + 8);
+      if (version != kVersion) {
+        throw StorageError(path + ": replay format version " + std::to_string(version) +
+                           ", this build reads version " + std::to_string(kVersion));
+      }
+      std::size_t offset = kHeaderSize;
+      while (offset < data.size()) {
+        const std::size_t left = data.size() - offset;
+        if (left < kRecordHeaderSize) {
+          torn(offset, "incomplete record header");
+          break;
+        }
+        const std::uint32_t length = readU32(data.data() + offset);
+        const std::uint32_t crc = readU32(data.data() + offset + 4);
+        if (length > kMaxRecordBytes || length > left - kRecordHeaderSize) {
+          torn(offset, "record of " + std::to_string(length) + " bytes runs past the end");
+          break;
+        }
+        const std::uint8_t* payload = data.data() + offset + kRecordHeaderSize;
+        if (crc32c(payload, length) != crc) {
+          if (offset + kRecordHeaderSize + length == data.size()) {
+            torn(offset, "checksum mismatch in the last record");
+            break;
+          }
+          throw StorageError(path + ": checksum mismatch in the record at offset " +
+                             std::to_string(offset) + "; the log is corrupt");
+        }
+        visit(segments[s], payload, length);
+        offset += kRecordHeaderSize + length;
+      }
+    }
+    if (keep < data.size()) {
+      if (::truncate(path.c_str(), static_cast<off_t>(keep)) != 0) {
+        ioFail(path, "cannot truncate torn tail");
+      }
+    }
+    sizes_.emplace_back(segments[s], keep);
+    disk_bytes_ += keep;
+  }
+  if (segments.empty()) {
+    startSegment(1);
+    return;
+  }
+  current_ = segments.back();
+  current_bytes_ = sizes_.back().second;
+  fd_ = ::open(segmentPath(current_).c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0) {
+    ioFail(segmentPath(current_), "cannot open for appending");
+  }
+  if (current_bytes_ < kHeaderSize) {  // the header itself was torn
+    if (::ftruncate(fd_, 0) != 0) {
+      ioFail(segmentPath(current_), "cannot reset torn header");
+    }
+    disk_bytes_ -= current_bytes_;
+    ::close(fd_);
+    fd_ = -1;
+    sizes_.pop_back();
+    startSegment(current_);
+  }
+}
+
+void SegmentLog::startSegment(std::uint64_t segment) {
+  if (fd_ >= 0) {
+    ::close(fd_);
+  }
+  const std::string path = segmentPath(segment);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    ioFail(path, "cannot create replay segment");
+  }
+  std::string header(kMagic, sizeof(kMagic));
+  putU32(&header, kVersion);
+  putU32(&header, 0);
+  writeAll(fd_, path, header.data(), header.size());
+  if (::fdatasync(fd_) != 0) {
+    ioFail(path, "fdatasync failed");
+  }
+  syncDirectory(directory_);
+  current_ = segment;
+  current_bytes_ = kHeaderSize;
+  disk_bytes_ += kHeaderSize;
+  sizes_.emplace_back(segment, kHeaderSize);
+}
+
+std::uint64_t SegmentLog::append(const std::vector<std::string>& payloads) {
+  std::string buffer;
+  for (const auto& p : payloads) {
+    if (p.size() > kMaxRecordBytes) {
+      throw StorageError("replay record of " + std::to_string(p.size()) +
+                         " bytes exceeds the limit of " + std::to_string(kMaxRecordBytes));
+    }
+    putU32(&buffer, static_cast<std::uint32_t>(p.size()));
+    putU32(&buffer, crc32c(p.data(), p.size()));
+    buffer += p;
+  }
+  if (current_bytes_ > kHeaderSize && current_bytes_ + buffer.size() > segment_bytes_) {
+    startSegment(current_ + 1);
+  }
+  const std::string path = segmentPath(current_);
+  writeAll(fd_, path, buffer.data(), buffer.size());
+  if (::fdatasync(fd_) != 0) {
+    ioFail(path, "fdatasync failed");
+  }
+  current_bytes_ += buffer.size();
+  disk_bytes_ += buffer.size();
+  sizes_.back().second = current_bytes_;
+  return current_;
+}
+
+void SegmentLog::removeSegment(std::uint64_t segment) {
+  if (segment == current_) {
+    return;
+  }
+  const std::string path = segmentPath(segment);
+  if (::unlink(path.c_str()) != 0 && errno != ENOENT) {
+    ioFail(path, "cannot delete evicted segment");
+  }
+  for (auto it = sizes_.begin(); it != sizes_.end(); ++it) {
+    if (it->first == segment) {
+      disk_bytes_ -= it->second;
+      sizes_.erase(it);
+      break;
+    }
+  }
+}
+
+}  // namespace replay
+}  // namespace coder

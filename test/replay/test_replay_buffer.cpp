@@ -1,0 +1,288 @@
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+
+#include "coder/core/error.h"
+#include "coder/replay/replay_buffer.h"
+
+namespace coder {
+namespace replay {
+namespace {
+
+constexpr int kSide = 8;
+
+core::Transition makeTransition(std::uint32_t episode, std::uint32_t step, bool demo) {
+  core::Transition t;
+  t.channels = 6;
+  t.height = kSide;
+  t.width = kSide;
+  t.obs.assign(t.imageBytes(), static_cast<std::uint8_t>(step));
+  t.next_obs.assign(t.imageBytes(), static_cast<std::uint8_t>(step + 1));
+  t.obs[0] = static_cast<std::uint8_t>(episode);
+  t.action = {0.1F * static_cast<float>(step % 10), -0.5F, 0.25F, demo ? 1.0F : -1.0F};
+  t.reward = step % 5 == 4 ? 1.0F : 0.0F;
+  t.done = step % 5 == 4;
+  t.terminal = t.done;
+  t.is_demo = demo;
+  t.episode_id = episode;
+  t.step = step;
+  return t;
+}
+
+class ReplayBufferTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char pattern[] = "/tmp/coder_replay_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override { std::system(("rm -rf " + dir_).c_str()); }
+  ReplayOptions options(std::size_t capacity = 1000) const {
+    ReplayOptions o;
+    o.directory = dir_;
+    o.capacity = capacity;
+    o.height = kSide;
+    o.width = kSide;
+    o.segment_bytes = 16 * 1024;
+    return o;
+  }
+  std::string dir_;
+};
+
+TEST_F(ReplayBufferTest, EvictionRemovesOldestOnlineAndNeverDemos) {
+  ReplayBuffer buffer(options(30));
+  for (std::uint32_t s = 0; s < 20; ++s) {
+    buffer.insert({makeTransition(1, s, true)});
+  }
+  for (std::uint32_t s = 0; s < 200; ++s) {
+    buffer.insert({makeTransition(100 + s / 5, s % 5, false)});
+  }
+  const ReplayCounts c = buffer.counts();
+  EXPECT_EQ(c.demo_transitions, 20U);
+  EXPECT_EQ(c.online_transitions, 10U);
+  EXPECT_EQ(c.demo_episodes, 1U);
+  EXPECT_EQ(c.online_episodes, 2U);  // the two newest episodes
+  EXPECT_EQ(buffer.demos().size(), 20U);
+  // Evicted segments are deleted from disk, and eviction survives a reload.
+  const std::uint64_t disk = c.disk_bytes;
+  EXPECT_LT(disk, 200U * ReplayBuffer::encode(makeTransition(0, 0, false)).size() / 2);
+  ReplayBuffer reloaded(options(30));
+  EXPECT_EQ(reloaded.counts().demo_transitions, 20U);
+  EXPECT_EQ(reloaded.counts().online_transitions, 10U);
+}
+
+TEST_F(ReplayBufferTest, DemoFractionIsRespected) {
+  ReplayBuffer buffer(options());
+  std::vector<core::Transition> batch;
+  for (std::uint32_t s = 0; s < 50; ++s) {
+    batch.push_back(makeTransition(1, s, true));
+  }
+  for (std::uint32_t s = 0; s < 450; ++s) {
+    batch.push_back(makeTransition(2 + s / 50, s % 50, false));
+  }
+  buffer.insert(batch);
+  std::mt19937_64 rng(42);
+  auto demoShare = [&](double fraction) {
+    std::size_t demos = 0;
+    for (int i = 0; i < 50; ++i) {
+      const core::Batch b = buffer.sample(128, fraction, &rng);
+      for (auto d : b.is_demo) {
+        demos += d;
+      }
+    }
+    return static_cast<double>(demos) / (50.0 * 128.0);
+  };
+  EXPECT_NEAR(demoShare(0.5), 0.5, 0.01);
+  EXPECT_NEAR(demoShare(0.25), 0.25, 0.01);
+  // Uniform: demos are 10 % of the data; 6400 draws give a std of about 0.004.
+  EXPECT_NEAR(demoShare(0.0), 0.1, 0.02);
+  const core::Batch frames = buffer.sampleDemoFrames(64, &rng);
+  EXPECT_EQ(frames.obs.size(), 64U * 6 * kSide * kSide);
+}
+
+TEST_F(ReplayBufferTest, ReloadRestoresExactlyWhatWasStored) {
+  std::vector<core::Transition> stored;
+  {
+    ReplayBuffer buffer(options());
+    for (std::uint32_t s = 0; s < 40; ++s) {
+      stored.push_back(makeTransition(s / 10, s % 10, s < 10));
+    }
+    buffer.insert(stored);
+  }
+  ReplayBuffer reloaded(options());
+  EXPECT_TRUE(reloaded.recoveryReport().empty());
+  EXPECT_EQ(reloaded.counts().demo_transitions, 10U);
+  EXPECT_EQ(reloaded.counts().online_transitions, 30U);
+  const auto demos = reloaded.demos();
+  for (std::size_t i = 0; i < demos.size(); ++i) {
+    EXPECT_EQ(ReplayBuffer::encode(demos[i]), ReplayBuffer::encode(stored[i])) << i;
+  }
+}
+
+TEST_F(ReplayBufferTest, EveryAcknowledgedInsertSurvivesSigkill) {
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    close(pipe_fds[0]);
+    ReplayBuffer buffer(options(100000));
+    for (std::uint32_t i = 0;; ++i) {
+      buffer.insert({makeTransition(i / 5, i % 5, i % 7 == 0)});
+      // Acknowledge only after insert() returned.
+      if (write(pipe_fds[1], &i, sizeof(i)) != sizeof(i)) {
+        _exit(1);
+      }
+    }
+  }
+  close(pipe_fds[1]);
+  std::mt19937 rng(static_cast<unsigned>(getpid()));
+  const int target = 100 + static_cast<int>(rng() % 200);
+  std::uint32_t last_ack = 0;
+  int acks = 0;
+  while (acks < target && read(pipe_fds[0], &last_ack, sizeof(last_ack)) == sizeof(last_ack)) {
+    ++acks;
+  }
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  // Acknowledgements still in the pipe were sent before the kill: count them too.
+  std::uint32_t v = 0;
+  while (read(pipe_fds[0], &v, sizeof(v)) == sizeof(v)) {
+    last_ack = v;
+  }
+  close(pipe_fds[0]);
+  ASSERT_GT(acks, 0);
+
+  ReplayBuffer recovered(options(100000));
+  const ReplayCounts c = recovered.counts();
+  const std::uint64_t total = c.demo_transitions + c.online_transitions;
+  EXPECT_GE(total, last_ack + 1U) << "an acknowledged transition was lost";
+  EXPECT_LE(total, last_ack + 2U) << "at most the one unacknowledged insert may appear";
+  // Everything recovered is intact and in order (no garbage).
+  std::set<std::uint32_t> seen;
+  std::mt19937_64 srng(1);
+  const core::Batch b = recovered.sample(256, 0.0, &srng);
+  for (int i = 0; i < b.size; ++i) {
+    EXPECT_GE(b.actions[4 * i + 1], -0.5F);
+    EXPECT_LE(b.actions[4 * i + 1], -0.5F);
+  }
+}
+
+TEST_F(ReplayBufferTest, TornTailIsTruncatedAndReported) {
+  {
+    ReplayBuffer buffer(options());
+    buffer.insert({makeTransition(1, 0, false), makeTransition(1, 1, false)});
+  }
+  const std::string path = dir_ + "/online-000001.log";
+  const std::string record = ReplayBuffer::encode(makeTransition(1, 2, false));
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::app);
+    const std::uint32_t length = static_cast<std::uint32_t>(record.size());
+    out.write(reinterpret_cast<const char*>(&length), 4);
+    out.write("\0\0\0\0", 4);
+    out.write(record.data(), 100);  // the crash hit mid-record
+  }
+  std::ifstream size_probe(path, std::ios::binary | std::ios::ate);
+  const auto torn_size = static_cast<std::size_t>(size_probe.tellg());
+  ReplayBuffer buffer(options());
+  ASSERT_EQ(buffer.recoveryReport().size(), 1U);
+  const std::string& report = buffer.recoveryReport()[0];
+  EXPECT_NE(report.find(path + ": torn record at offset " + std::to_string(torn_size - 108)),
+            std::string::npos)
+      << report;
+  EXPECT_EQ(buffer.counts().online_transitions, 2U);
+  // New inserts go on cleanly after the truncation.
+  buffer.insert({makeTransition(1, 2, false)});
+  ReplayBuffer again(options());
+  EXPECT_TRUE(again.recoveryReport().empty());
+  EXPECT_EQ(again.counts().online_transitions, 3U);
+}
+
+TEST_F(ReplayBufferTest, CorruptionInTheMiddleIsAnErrorNamingFileAndOffset) {
+  {
+    ReplayBuffer buffer(options());
+    buffer.insert(
+        {makeTransition(1, 0, true), makeTransition(1, 1, true), makeTransition(1, 2, true)});
+  }
+  const std::string path = dir_ + "/demo-000001.log";
+  const std::size_t record =
+      SegmentLog::kRecordHeaderSize + ReplayBuffer::encode(makeTransition(1, 0, true)).size();
+  {
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(static_cast<std::streamoff>(SegmentLog::kHeaderSize + record + 50));
+    f.put('\x7f');
+  }
+  try {
+    ReplayBuffer buffer(options());
+    FAIL() << "corruption was not detected";
+  } catch (const StorageError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": checksum mismatch in the record at offset " +
+                                         std::to_string(SegmentLog::kHeaderSize + record)),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(ReplayBufferTest, OtherFormatVersionIsRejected) {
+  { ReplayBuffer buffer(options()); }
+  const std::string path = dir_ + "/online-000001.log";
+  {
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(8);
+    const std::uint32_t version = 7;
+    f.write(reinterpret_cast<const char*>(&version), 4);
+  }
+  try {
+    ReplayBuffer buffer(options());
+    FAIL();
+  } catch (const StorageError& e) {
+    EXPECT_NE(std::string(e.what()).find("replay format version 7, this build reads version 1"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(ReplayBufferTest, BadTransitionsAreRejectedWholeNamingTheField) {
+  ReplayBuffer buffer(options());
+  auto expectRejected = [&](core::Transition bad, const std::string& field) {
+    try {
+      buffer.insert({makeTransition(1, 0, false), bad});
+      FAIL() << field;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("transitions[1]: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  core::Transition t = makeTransition(1, 1, false);
+  t.obs.resize(10);
+  expectRejected(t, "transition.obs: expected 384 bytes");
+  t = makeTransition(1, 1, false);
+  t.height = 9;
+  expectRejected(t, "transition.height: expected 8, got 9");
+  t = makeTransition(1, 1, false);
+  t.action.dy = std::numeric_limits<float>::quiet_NaN();
+  expectRejected(t, "action.dy: value is NaN");
+  t = makeTransition(1, 1, false);
+  t.action.gripper = 1.5F;
+  expectRejected(t, "action.gripper: value 1.5 is outside [-1, 1]");
+  t = makeTransition(1, 1, false);
+  t.reward = std::numeric_limits<float>::infinity();
+  expectRejected(t, "transition.reward");
+  EXPECT_EQ(buffer.counts().online_transitions, 0U) << "nothing partial is stored";
+  std::mt19937_64 rng(1);
+  EXPECT_THROW(buffer.sample(4, 0.0, &rng), InvalidInput);
+  EXPECT_THROW(buffer.sampleDemoFrames(4, &rng), InvalidInput);
+}
+
+}  // namespace
+}  // namespace replay
+}  // namespace coder
