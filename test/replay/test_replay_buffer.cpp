@@ -8,7 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <random>
-#include <set>
 #include <string>
 
 #include "coder/core/error.h"
@@ -167,13 +166,24 @@ TEST_F(ReplayBufferTest, EveryAcknowledgedInsertSurvivesSigkill) {
   const std::uint64_t total = c.demo_transitions + c.online_transitions;
   EXPECT_GE(total, last_ack + 1U) << "an acknowledged transition was lost";
   EXPECT_LE(total, last_ack + 2U) << "at most the one unacknowledged insert may appear";
-  // Everything recovered is intact and in order (no garbage).
-  std::set<std::uint32_t> seen;
+  // What was recovered is exactly a prefix of what was sent, intact.
+  std::uint64_t expected_demos = 0;
+  for (std::uint64_t i = 0; i < total; ++i) {
+    expected_demos += i % 7 == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(c.demo_transitions, expected_demos);
+  const auto demos = recovered.demos();
+  for (std::size_t d = 0; d < demos.size(); ++d) {
+    const std::uint32_t i = static_cast<std::uint32_t>(7 * d);
+    EXPECT_EQ(ReplayBuffer::encode(demos[d]),
+              ReplayBuffer::encode(makeTransition(i / 5, i % 5, true)));
+  }
   std::mt19937_64 srng(1);
   const core::Batch b = recovered.sample(256, 0.0, &srng);
+  const std::size_t bytes = b.imageBytes();
   for (int i = 0; i < b.size; ++i) {
-    EXPECT_GE(b.actions[4 * i + 1], -0.5F);
-    EXPECT_LE(b.actions[4 * i + 1], -0.5F);
+    EXPECT_EQ(b.next_obs[i * bytes + 1], static_cast<std::uint8_t>(b.obs[i * bytes + 1] + 1));
+    EXPECT_FLOAT_EQ(b.actions[4 * i + 1], -0.5F);
   }
 }
 
