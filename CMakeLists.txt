@@ -25,6 +25,8 @@ find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(urdfdom REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_message_files(FILES
   Action.msg ArmState.msg Transition.msg PackedBatch.msg ReplayStats.msg
@@ -67,8 +69,15 @@ add_library(coder_replay
 target_link_libraries(coder_replay PUBLIC coder_core)
 
 add_library(coder_sim
-  src/sim/mujoco_model.cpp)
-target_link_libraries(coder_sim PUBLIC coder_core mujoco::mujoco)
+  src/sim/mujoco_model.cpp
+  src/sim/renderer.cpp
+  src/sim/sim_config.cpp
+  src/sim/tasks.cpp
+  src/sim/urdf_mjcf.cpp
+  src/sim/xarm_sim.cpp)
+target_include_directories(coder_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(coder_sim PUBLIC coder_core mujoco::mujoco
+  PRIVATE ${urdfdom_LIBRARIES} OpenGL::EGL OpenGL::OpenGL)
 
 add_library(coder_xarm
   src/xarm/frame_codec.cpp)
@@ -82,6 +91,10 @@ target_link_libraries(coder_teleop PUBLIC coder_core)
 # Tools: benchmarks and small command-line programs.
 add_executable(coder_policy_act src/tools/policy_act.cpp)
 target_link_libraries(coder_policy_act coder_learning)
+add_executable(coder_sim_view src/tools/sim_view.cpp)
+target_link_libraries(coder_sim_view coder_sim opencv_core opencv_imgproc opencv_imgcodecs
+  opencv_videoio)
+target_compile_definitions(coder_sim_view PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(coder_bench_learner src/tools/bench_learner.cpp)
 target_link_libraries(coder_bench_learner coder_learning)
 
@@ -118,8 +131,10 @@ if(CATKIN_ENABLE_TESTING)
   coder_gtest(test_replay test/replay/test_crc32c.cpp test/replay/test_replay_buffer.cpp)
   target_link_libraries(test_replay coder_replay)
 
-  coder_gtest(test_sim test/sim/test_mujoco_model.cpp)
-  target_link_libraries(test_sim coder_sim)
+  coder_gtest(test_sim test/sim/test_mujoco_model.cpp test/sim/test_xarm_sim.cpp
+    test/sim/test_urdf_mjcf.cpp)
+  target_include_directories(test_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(test_sim coder_sim ${urdfdom_LIBRARIES} Eigen3::Eigen)
 
   coder_gtest(test_xarm test/xarm/test_frame_codec.cpp)
   target_link_libraries(test_xarm coder_xarm)

@@ -163,6 +163,10 @@
       <geometry><box size="0.06 0.13 0.1"/></geometry>
       <material name="black"/>
     </visual>
+    <collision>
+      <origin xyz="0 0 0.05" rpy="0 0 0"/>
+      <geometry><box size="0.06 0.13 0.1"/></geometry>
+    </collision>
     <inertial>
       <origin xyz="0 0 0.05" rpy="0 0 0"/>
       <mass value="0.82"/>
@@ -185,6 +189,10 @@
       <geometry><box size="0.02 0.012 0.06"/></geometry>
       <material name="grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 0.006 0.021" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.012 0.06"/></geometry>
+    </collision>
     <inertial>
       <origin xyz="0 0.006 0.021" rpy="0 0 0"/>
       <mass value="0.05"/>
@@ -205,6 +213,10 @@
       <geometry><box size="0.02 0.012 0.06"/></geometry>
       <material name="grey"/>
     </visual>
+    <collision>
+      <origin xyz="0 -0.006 0.021" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.012 0.06"/></geometry>
+    </collision>
     <inertial>
       <origin xyz="0 -0.006 0.021" rpy="0 0 0"/>
       <mass value="0.05"/>
@@ -234,11 +246,12 @@
   </joint>
   <link name="camera_gripper_optical_frame"/>
 
-  <!-- Over-the-shoulder camera: behind and above the base, looking at the tray. -->
+  <!-- Over-the-shoulder camera: behind and to the right of the base, above
+       the shoulder, looking at the centre of the tray (0.40, 0, 0). -->
   <joint name="camera_shoulder_fix" type="fixed">
     <parent link="world"/>
     <child link="camera_shoulder_link"/>
-    <origin xyz="-0.25 0 0.85" rpy="0 0.85 0"/>
+    <origin xyz="-0.15 -0.45 0.55" rpy="0 0.659 0.686"/>
   </joint>
   <link name="camera_shoulder_link"/>
   <joint name="camera_shoulder_optical_fix" type="fixed">

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coder/core/action.h"
+#include "coder/sim/sim_config.h"
+
+namespace coder {
+namespace sim {
+
+/// What a task and its scripted expert may read of the arm (privileged state).
+struct ArmReadout {
+  std::array<double, 3> tcp{};  ///< [m] TCP position, base frame
+  double aperture = 0.0;        ///< [m] distance between the fingers
+  double step_size = 0.05;      ///< [m] displacement of a full action
+};
+
+/// One of the paper's tasks: its objects, randomisation, success detector and
+/// scripted expert. Success gives the sparse reward 1 and ends the episode.
+class Task {
+ public:
+  explicit Task(TaskConfig config) : config_(std::move(config)) {}
+  virtual ~Task() = default;
+
+  virtual std::string name() const = 0;
+  /// MJCF elements (bodies, sites) added to the scene's worldbody.
+  virtual std::string sceneXml() const = 0;
+  /// Looks up the ids of its objects in the compiled model.
+  virtual void bind(const mjModel* m) = 0;
+  /// Places the objects (and goal) from `rng` within the configured ranges;
+  /// resets the expert. Called before mj_forward.
+  virtual void reset(mjModel* m, mjData* d, std::mt19937_64* rng) = 0;
+  virtual bool success(const mjModel* m, const mjData* d, const ArmReadout& arm) const = 0;
+  /// The scripted expert's next action from privileged state.
+  virtual core::Action expert(const mjModel* m, const mjData* d, const ArmReadout& arm) = 0;
+  /// Goal position for display, when the task has one.
+  virtual std::array<double, 3> goal(const mjModel* m, const mjData* d) const = 0;
+
+  const TaskConfig& config() const { return config_; }
+
+  /// The task names, as in the paper.
+  static const std::vector<std::string>& names();
+
+  /// @throws InvalidInput listing the valid names for an unknown one.
+  static std::unique_ptr<Task> make(const std::string& name, const TaskConfig& config);
+
+ protected:
+  double uniform(std::mt19937_64* rng, const std::array<double, 2>& range) const {
+    return std::uniform_real_distribution<double>(range[0], range[1])(*rng);
+  }
+
+ private:
+  TaskConfig config_;
+};
+
+}  // namespace sim
+}  // namespace coder

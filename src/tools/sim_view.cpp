@@ -1,0 +1,129 @@
+// coder_sim_view: runs one simulated episode and saves what the agent sees.
+// Usage: coder_sim_view --task pickup [--seed 0] [--policy expert|random]
+//                       [--out docs/sim_pickup] [--every 5] [--scale 3]
+// Writes <out>.png (a contact sheet: both cameras side by side, every Nth
+// step) and <out>.avi (every step), and prints the episode's outcome.
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coder/sim/xarm_sim.h"
+
+namespace {
+
+// Both cameras of a 6 x S x S observation side by side, BGR, upscaled.
+cv::Mat sideBySide(const std::vector<std::uint8_t>& obs, int side, int scale) {
+  cv::Mat out(side, 2 * side, CV_8UC3);
+  const std::size_t plane = static_cast<std::size_t>(side) * side;
+  for (int cam = 0; cam < 2; ++cam) {
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * side + x;
+        out.at<cv::Vec3b>(y, cam * side + x) =
+            cv::Vec3b(obs[(3 * cam + 2) * plane + i], obs[(3 * cam + 1) * plane + i],
+                      obs[(3 * cam) * plane + i]);
+      }
+    }
+  }
+  cv::Mat big;
+  cv::resize(out, big, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  return big;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string task = "pickup";
+  std::string policy = "expert";
+  std::string out = "sim_view";
+  std::string root = CODER_SOURCE_DIR;
+  std::uint64_t seed = 0;
+  int every = 5;
+  int scale = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    const std::string value = argv[i + 1];
+    if (key == "--task") {
+      task = value;
+    } else if (key == "--seed") {
+      seed = std::stoull(value);
+    } else if (key == "--policy") {
+      policy = value;
+    } else if (key == "--out") {
+      out = value;
+    } else if (key == "--every") {
+      every = std::max(1, std::stoi(value));
+    } else if (key == "--scale") {
+      scale = std::max(1, std::stoi(value));
+    } else if (key == "--root") {
+      root = value;
+    } else {
+      std::fprintf(stderr, "coder_sim_view: unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  if (policy != "expert" && policy != "random") {
+    std::fprintf(stderr, "coder_sim_view: --policy must be expert or random, got %s\n",
+                 policy.c_str());
+    return 2;
+  }
+  try {
+    auto sim = coder::sim::XarmSim::fromPackage(root, task);
+    sim->reset(seed);
+    const int side = sim->config().image_size;
+    std::vector<cv::Mat> frames{sideBySide(sim->observation(), side, scale)};
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    std::uniform_real_distribution<float> u(-1.0F, 1.0F);
+    coder::sim::SimStep result;
+    while (!result.done) {
+      const coder::core::Action a = policy == "expert"
+                                        ? sim->expertAction()
+                                        : coder::core::Action{u(rng), u(rng), u(rng), u(rng)};
+      result = sim->step(a);
+      frames.push_back(sideBySide(sim->observation(), side, scale));
+    }
+    cv::VideoWriter video(out + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+                          frames[0].size());
+    for (const auto& f : frames) {
+      video.write(f);
+    }
+    std::vector<cv::Mat> picked;
+    for (std::size_t i = 0; i < frames.size(); i += static_cast<std::size_t>(every)) {
+      picked.push_back(frames[i]);
+    }
+    if ((frames.size() - 1) % static_cast<std::size_t>(every) != 0) {
+      picked.push_back(frames.back());
+    }
+    const int columns = 4;
+    while (picked.size() % columns != 0) {
+      picked.push_back(cv::Mat::zeros(frames[0].size(), frames[0].type()));
+    }
+    std::vector<cv::Mat> rows;
+    for (std::size_t r = 0; r < picked.size(); r += columns) {
+      cv::Mat row;
+      cv::hconcat(std::vector<cv::Mat>(picked.begin() + static_cast<long>(r),
+                                       picked.begin() + static_cast<long>(r + columns)),
+                  row);
+      rows.push_back(row);
+    }
+    cv::Mat sheet;
+    cv::vconcat(rows, sheet);
+    cv::imwrite(out + ".png", sheet);
+    std::printf("task %s seed %llu policy %s: %s after %d steps (%s.png, %s.avi)\n", task.c_str(),
+                static_cast<unsigned long long>(seed), policy.c_str(),
+                result.success ? "success" : "no success", sim->stepsTaken(), out.c_str(),
+                out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coder_sim_view: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
