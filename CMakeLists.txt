@@ -95,6 +95,9 @@ add_executable(coder_sim_view src/tools/sim_view.cpp)
 target_link_libraries(coder_sim_view coder_sim opencv_core opencv_imgproc opencv_imgcodecs
   opencv_videoio)
 target_compile_definitions(coder_sim_view PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(coder_bench_sim src/tools/bench_sim.cpp)
+target_link_libraries(coder_bench_sim coder_sim)
+target_compile_definitions(coder_bench_sim PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(coder_bench_learner src/tools/bench_learner.cpp)
 target_link_libraries(coder_bench_learner coder_learning)
 

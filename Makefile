@@ -47,3 +47,8 @@ clean:
 .PHONY: bench-learner
 bench-learner: build
 	@scripts/bench_learner.sh $(WS)
+
+# Simulator throughput, single thread: physics only and with both renders.
+.PHONY: bench-sim
+bench-sim: build
+	@for task in pickup pull; do $(WS)/devel/lib/coder/coder_bench_sim --task $$task; done

@@ -4,6 +4,7 @@
 #include <EGL/eglext.h>
 #include <GL/gl.h>
 
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -37,6 +38,9 @@ struct Renderer::Gl {
   EGLContext context = EGL_NO_CONTEXT;
 
   Gl() {
+    // llvmpipe: rasterise in the calling thread. Its worker threads cost more
+    // than they save on 100 x 100 images (1.10 vs 1.37 ms for two cameras).
+    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
     auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
         eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (get_platform_display == nullptr) {
@@ -123,7 +127,12 @@ void Renderer::render(const mjModel* model, mjData* data, int camera_a, int came
   const int cameras[2] = {camera_a, camera_b};
   for (int i = 0; i < 2; ++i) {
     camera_.fixedcamid = cameras[i];
-    mjv_updateScene(model, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+    if (i == 0) {
+      mjv_updateScene(model, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+    } else {
+      // Same geoms and lights; only the viewpoint changes.
+      mjv_updateCamera(model, data, &camera_, &scene_);
+    }
     mjr_render({i * width_, 0, width_, height_}, &scene_, &context_);
   }
   mjr_readPixels(rgb_.data(), nullptr, {0, 0, 2 * width_, height_}, &context_);
