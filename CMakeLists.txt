@@ -48,7 +48,11 @@ add_library(coder_core
   src/core/action.cpp
   src/core/atomic_file.cpp
   src/core/coder_config.cpp
+  src/core/env.cpp
+  src/core/episode_runner.cpp
+  src/core/training_loop.cpp
   src/core/transition.cpp
+  src/core/update_schedule.cpp
   src/core/yaml_reader.cpp)
 target_include_directories(coder_core PUBLIC ${CODER_INCLUDE})
 target_link_libraries(coder_core PUBLIC yaml-cpp)
@@ -95,6 +99,9 @@ add_executable(coder_sim_view src/tools/sim_view.cpp)
 target_link_libraries(coder_sim_view coder_sim opencv_core opencv_imgproc opencv_imgcodecs
   opencv_videoio)
 target_compile_definitions(coder_sim_view PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(coder_experiment src/tools/experiment.cpp)
+target_link_libraries(coder_experiment coder_learning coder_replay coder_sim)
+target_compile_definitions(coder_experiment PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(coder_bench_sim src/tools/bench_sim.cpp)
 target_link_libraries(coder_bench_sim coder_sim)
 target_compile_definitions(coder_bench_sim PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -241,6 +241,11 @@ ReplayCounts ReplayBuffer::counts() const {
   return c;
 }
 
+std::uint64_t ReplayBuffer::size() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  return demos_.size() + online_.size();
+}
+
 std::vector<core::Transition> ReplayBuffer::demos() const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
   std::vector<core::Transition> out;

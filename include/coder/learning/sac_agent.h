@@ -7,14 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "coder/core/agent.h"
 #include "coder/core/batch.h"
 #include "coder/core/coder_config.h"
 
 namespace coder {
 namespace learning {
 
-/// Named scalars an update returns for the caller to log.
-using Metrics = std::map<std::string, double>;
+using core::Batch;
+using core::Metrics;
 
 /// The CoDER agent: a conv encoder shared by a tanh-Gaussian actor and twin
 /// critics (with target copies), trained by Soft Actor-Critic on random crops,
@@ -23,9 +24,7 @@ using Metrics = std::map<std::string, double>;
 ///
 /// Observations are uint8 C x H x W with C = 3 * cameras and H = W =
 /// observation.image_size; they are cropped to observation.crop_size here.
-using core::Batch;
-
-class SacAgent {
+class SacAgent : public core::Agent {
  public:
   static constexpr int kActionDim = 4;
   using ActionArray = std::array<float, kActionDim>;
@@ -33,13 +32,13 @@ class SacAgent {
   /// Builds the networks with orthogonal / delta-orthogonal initialisation,
   /// seeded by config.seed. @throws ConfigError for device cuda without CUDA.
   explicit SacAgent(const core::CoderConfig& config);
-  ~SacAgent();
+  ~SacAgent() override;
   SacAgent(const SacAgent&) = delete;
   SacAgent& operator=(const SacAgent&) = delete;
 
   /// Action for one observation (center crop). eval: tanh(mean); otherwise a
   /// sample of the policy. @throws InvalidInput for a wrong size.
-  ActionArray act(const std::vector<std::uint8_t>& obs, bool eval);
+  ActionArray act(const std::vector<std::uint8_t>& obs, bool eval) override;
 
   /// min(Q1, Q2) of an action on the center crop of one observation.
   double criticValue(const std::vector<std::uint8_t>& obs, const ActionArray& action);
@@ -49,36 +48,36 @@ class SacAgent {
   /// actor_loss, alpha, entropy, alpha_loss.
   /// @throws InvalidInput when the batch is malformed or holds NaN/inf, or a
   ///         loss is not finite; the weights are then left untouched.
-  Metrics update(const Batch& batch);
+  Metrics update(const Batch& batch) override;
 
   /// One contrastive iteration on a batch of frames (only `obs` is used):
   /// anchor and positive are two random crops of each frame, scored q^T W k
   /// against an EMA key encoder. Metrics: contrastive_loss,
   /// contrastive_accuracy (share of anchors whose positive scores highest).
-  Metrics pretrainStep(const Batch& frames);
+  Metrics pretrainStep(const Batch& frames) override;
 
   /// Ends pre-training: the bilinear W is dropped and the target encoder
   /// keeps the EMA key weights, as in the method.
-  void finishPretraining();
+  void finishPretraining() override;
 
   /// One behaviour cloning step: MSE between tanh(mu) and the batch actions,
   /// training the actor and its encoder. Metrics: bc_loss.
-  Metrics behaviourCloningStep(const Batch& batch);
+  Metrics behaviourCloningStep(const Batch& batch) override;
 
   /// Everything needed to resume (networks, targets, optimisers, temperature,
   /// counters, RNG-free), written to a temporary file and renamed.
-  void save(const std::string& path) const;
+  void save(const std::string& path) const override;
 
   /// Restores a save(). @throws Error naming the file and what did not match
   /// (a configuration field, a missing entry) or that it is corrupt.
-  void load(const std::string& path);
+  void load(const std::string& path) override;
 
   /// Compact policy (encoder convs + actor) that a Policy loads.
   std::vector<std::uint8_t> exportPolicy(std::uint64_t version) const;
 
-  std::int64_t updates() const;
+  std::int64_t updates() const override;
   std::int64_t pretrainIterations() const;
-  bool pretrained() const;
+  bool pretrained() const override;
   double alpha() const;
   const core::CoderConfig& config() const;
 

@@ -12,6 +12,7 @@
 
 #include "coder/core/batch.h"
 #include "coder/core/transition.h"
+#include "coder/core/transition_store.h"
 #include "coder/replay/segment_log.h"
 
 namespace coder {
@@ -42,7 +43,7 @@ struct ReplayCounts {
 /// acknowledged insert is on disk (checksummed, fdatasync'ed) and is restored
 /// when a buffer is opened on the same directory. Thread-safe: samples may run
 /// concurrently with inserts.
-class ReplayBuffer {
+class ReplayBuffer : public core::TransitionStore {
  public:
   /// Opens (and recovers) the directory. A torn tail is truncated and listed
   /// in recoveryReport(). @throws StorageError for corrupt or foreign files.
@@ -51,17 +52,20 @@ class ReplayBuffer {
   /// Validates every transition first (nothing is stored if one is invalid),
   /// then stores all durably. @return the number stored.
   /// @throws InvalidInput naming the index and field of the first bad one.
-  std::size_t insert(const std::vector<core::Transition>& transitions);
+  std::size_t insert(const std::vector<core::Transition>& transitions) override;
 
   /// Uniform sample with replacement; `demo_fraction` < 0 uses the configured
   /// share (0 = uniform over everything). @throws InvalidInput when empty.
-  core::Batch sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const;
+  core::Batch sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const override;
 
   /// Demo frames only (obs of demo transitions), for contrastive pre-training.
   /// @throws InvalidInput when there are no demos.
-  core::Batch sampleDemoFrames(std::size_t n, std::mt19937_64* rng) const;
+  core::Batch sampleDemoFrames(std::size_t n, std::mt19937_64* rng) const override;
 
   ReplayCounts counts() const;
+  std::uint64_t demoEpisodes() const override { return counts().demo_episodes; }
+  std::uint64_t demoTransitions() const override { return counts().demo_transitions; }
+  std::uint64_t size() const override;
   const std::vector<std::string>& recoveryReport() const { return report_; }
 
   /// The stored demo transitions in insertion order (for export).

@@ -1,0 +1,352 @@
+// coder_experiment: one seeded, resumable CoDER / RAD / BC run on the
+// simulator, in-process (the same loop and libraries as the ROS nodes).
+//
+//   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
+//                    [--no-pretrain] [--no-aug] [--run-dir runs/pickup_coder_s0]
+//                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
+//                    [--config config/coder.yaml] [--checkpoint-every 5]
+//
+// The run directory holds episodes.csv, evals.csv, train.csv, pretrain.csv,
+// the replay log, checkpoint.pt + loop_state.txt, and summary.yaml at the end.
+// Running the same command again resumes an interrupted run.
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "coder/core/atomic_file.h"
+#include "coder/core/coder_config.h"
+#include "coder/core/error.h"
+#include "coder/core/training_loop.h"
+#include "coder/learning/sac_agent.h"
+#include "coder/learning/torch_runtime.h"
+#include "coder/replay/replay_buffer.h"
+#include "coder/sim/sim_env.h"
+
+namespace {
+
+using coder::core::LoopState;
+using coder::core::Metrics;
+
+struct Args {
+  std::string task = "pickup";
+  std::string method = "coder";
+  int demos = 10;
+  std::uint64_t seed = 0;
+  int episodes = 80;
+  bool pretrain = true;
+  bool augment = true;
+  std::string run_dir;
+  int eval_every = 10;
+  int eval_episodes = 10;
+  int final_eval = 30;
+  int checkpoint_every = 5;
+  std::string config = std::string(CODER_SOURCE_DIR) + "/config/coder.yaml";
+};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::fprintf(stderr,
+               "coder_experiment: %s\nusage: coder_experiment --task T --method coder|rad|bc "
+               "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--run-dir D] "
+               "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] "
+               "[--config F]\n",
+               why.c_str());
+  std::exit(2);
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string key = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        usage("option " + key + " needs a value");
+      }
+      return argv[++i];
+    };
+    auto number = [&](const std::string& v) {
+      try {
+        return std::stoll(v);
+      } catch (const std::exception&) {
+        usage("option " + key + ": '" + v + "' is not a number");
+      }
+    };
+    if (key == "--task") {
+      a.task = value();
+    } else if (key == "--method") {
+      a.method = value();
+    } else if (key == "--demos") {
+      a.demos = static_cast<int>(number(value()));
+    } else if (key == "--seed") {
+      a.seed = static_cast<std::uint64_t>(number(value()));
+    } else if (key == "--episodes") {
+      a.episodes = static_cast<int>(number(value()));
+    } else if (key == "--no-pretrain") {
+      a.pretrain = false;
+    } else if (key == "--no-aug") {
+      a.augment = false;
+    } else if (key == "--run-dir") {
+      a.run_dir = value();
+    } else if (key == "--eval-every") {
+      a.eval_every = static_cast<int>(number(value()));
+    } else if (key == "--eval-episodes") {
+      a.eval_episodes = static_cast<int>(number(value()));
+    } else if (key == "--final-eval") {
+      a.final_eval = static_cast<int>(number(value()));
+    } else if (key == "--checkpoint-every") {
+      a.checkpoint_every = std::max(1, static_cast<int>(number(value())));
+    } else if (key == "--config") {
+      a.config = value();
+    } else {
+      usage("unknown option " + key);
+    }
+  }
+  if (a.method == "rad") {
+    a.demos = 0;
+    a.pretrain = false;
+  }
+  if (a.run_dir.empty()) {
+    a.run_dir = "runs/" + a.task + "_" + a.method + "_d" + std::to_string(a.demos) +
+                (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") + "_s" +
+                std::to_string(a.seed);
+  }
+  return a;
+}
+
+void makeDirectories(const std::string& path) {
+  std::string partial;
+  for (std::size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!partial.empty()) {
+        ::mkdir(partial.c_str(), 0755);
+      }
+    }
+    if (i < path.size()) {
+      partial += path[i];
+    }
+  }
+}
+
+// An append-only CSV with a header written once.
+class Csv {
+ public:
+  Csv(const std::string& path, const std::string& header) {
+    const bool fresh = !std::ifstream(path).good();
+    out_.open(path, std::ios::app);
+    if (!out_) {
+      throw coder::Error(path + ": cannot open for writing");
+    }
+    if (fresh) {
+      out_ << header << "\n";
+    }
+  }
+  std::ofstream& row() { return out_; }
+  void flush() { out_.flush(); }
+
+ private:
+  std::ofstream out_;
+};
+
+double metric(const Metrics& m, const char* key) {
+  const auto it = m.find(key);
+  return it == m.end() ? NAN : it->second;
+}
+
+class RunObserver : public coder::core::LoopObserver {
+ public:
+  RunObserver(const Args& args, coder::learning::SacAgent* agent, LoopState* state)
+      : args_(args),
+        agent_(agent),
+        state_(state),
+        episodes_(args.run_dir + "/episodes.csv",
+                  "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"),
+        evals_(args.run_dir + "/evals.csv",
+               "after_episode,successes,episodes,rate,final,updates,elapsed"),
+        train_(args.run_dir + "/train.csv",
+               "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed"),
+        pretrain_(args.run_dir + "/pretrain.csv", "iteration,loss,accuracy,elapsed"),
+        start_(std::chrono::steady_clock::now()),
+        base_elapsed_(state->wall_time) {}
+
+  double elapsed() const {
+    return base_elapsed_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  void onEpisode(const std::string& kind, int index, const coder::core::EpisodeOutcome& o,
+                 const LoopState& state, std::int64_t updates) override {
+    episodes_.row() << kind << "," << index << "," << (o.success ? 1 : 0) << "," << o.episode_return
+                    << "," << o.steps << "," << o.wall_time << "," << state_->env_steps << ","
+                    << updates << "," << elapsed() << "\n";
+    episodes_.flush();
+    if (kind == "train" && o.success && state_->first_success_episode < 0) {
+      state_->first_success_episode = state.episode;
+      state_->first_success_wall_time = elapsed();
+    }
+    if (kind != "eval") {
+      std::printf(
+          "[%7.0f s] %-5s %3d  success %d  return %.0f  steps %2d  env_steps %6llu  "
+          "updates %6lld\n",
+          elapsed(), kind.c_str(), index, o.success ? 1 : 0, o.episode_return, o.steps,
+          static_cast<unsigned long long>(state_->env_steps), static_cast<long long>(updates));
+      std::fflush(stdout);
+    }
+  }
+
+  void onEvaluation(int after, int successes, int episodes, bool final) override {
+    evals_.row() << after << "," << successes << "," << episodes << ","
+                 << (episodes > 0 ? static_cast<double>(successes) / episodes : 0.0) << ","
+                 << (final ? 1 : 0) << "," << agent_->updates() << "," << elapsed() << "\n";
+    evals_.flush();
+    std::printf("[%7.0f s] %s evaluation after %d episodes: %d/%d successes\n", elapsed(),
+                final ? "final" : "periodic", after, successes, episodes);
+    std::fflush(stdout);
+    if (final) {
+      final_successes_ = successes;
+      final_episodes_ = episodes;
+    }
+  }
+
+  void onPretrain(int iteration, int total, const Metrics& m) override {
+    loss_sum_ += metric(m, "contrastive_loss");
+    acc_sum_ += metric(m, "contrastive_accuracy");
+    if (++count_ == 20 || iteration == total) {
+      pretrain_.row() << iteration << "," << loss_sum_ / count_ << "," << acc_sum_ / count_ << ","
+                      << elapsed() << "\n";
+      pretrain_.flush();
+      if (iteration % 200 == 0 || iteration == total) {
+        std::printf("[%7.0f s] pretrain %4d/%d  contrastive loss %.3f  accuracy %.2f\n", elapsed(),
+                    iteration, total, loss_sum_ / count_, acc_sum_ / count_);
+        std::fflush(stdout);
+      }
+      loss_sum_ = acc_sum_ = 0.0;
+      count_ = 0;
+    }
+  }
+
+  void onUpdate(std::int64_t updates, const Metrics& m) override {
+    if (updates % 50 == 0) {
+      train_.row() << updates << "," << metric(m, "critic_loss") << "," << metric(m, "actor_loss")
+                   << "," << metric(m, "alpha") << "," << metric(m, "entropy") << ","
+                   << metric(m, "mean_q") << "," << metric(m, "bc_loss") << "," << elapsed()
+                   << "\n";
+      train_.flush();
+    }
+  }
+
+  void onCheckpoint(const LoopState& state) override {
+    const bool phase_end = state.episode == 0 || state.finished;
+    if (!phase_end && state.episode % args_.checkpoint_every != 0) {
+      return;
+    }
+    LoopState saved = state;
+    saved.wall_time = elapsed();
+    saved.first_success_episode = state_->first_success_episode;
+    saved.first_success_wall_time = state_->first_success_wall_time;
+    agent_->save(args_.run_dir + "/checkpoint.pt");
+    coder::core::AtomicFile::write(args_.run_dir + "/loop_state.txt", saved.toText());
+  }
+
+  int finalSuccesses() const { return final_successes_; }
+  int finalEpisodes() const { return final_episodes_; }
+
+ private:
+  const Args& args_;
+  coder::learning::SacAgent* agent_;
+  LoopState* state_;
+  Csv episodes_, evals_, train_, pretrain_;
+  std::chrono::steady_clock::time_point start_;
+  double base_elapsed_;
+  double loss_sum_ = 0.0, acc_sum_ = 0.0;
+  int count_ = 0;
+  int final_successes_ = -1;
+  int final_episodes_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  try {
+    coder::core::CoderConfig config = coder::core::CoderConfig::load(args.config);
+    config.seed = static_cast<int>(args.seed);
+    config.augmentation.random_crop = args.augment;
+    coder::learning::TorchRuntime::configure(config.threads);
+    makeDirectories(args.run_dir);
+
+    coder::core::LoopOptions options;
+    options.method = args.method;
+    options.demo_episodes = args.demos;
+    options.pretrain = args.pretrain && config.pretrain.enabled;
+    options.episodes = args.episodes;
+    options.eval_every = args.eval_every;
+    options.eval_episodes = args.eval_episodes;
+    options.final_eval_episodes = args.final_eval;
+    options.seed = args.seed;
+    options.validate();
+
+    coder::sim::SimEnv env(coder::sim::XarmSim::fromPackage(CODER_SOURCE_DIR, args.task));
+    coder::replay::ReplayOptions replay;
+    replay.directory = args.run_dir + "/replay";
+    replay.capacity = static_cast<std::size_t>(config.replay.capacity);
+    replay.demo_fraction = config.replay.demo_fraction;
+    replay.height = replay.width = env.height();
+    coder::replay::ReplayBuffer buffer(replay);
+    for (const auto& line : buffer.recoveryReport()) {
+      std::printf("replay recovery: %s\n", line.c_str());
+    }
+    coder::learning::SacAgent agent(config);
+
+    LoopState state;
+    const std::string state_path = args.run_dir + "/loop_state.txt";
+    if (std::ifstream(state_path).good()) {
+      state = LoopState::fromText(coder::core::AtomicFile::read(state_path), state_path);
+      agent.load(args.run_dir + "/checkpoint.pt");
+      std::printf("resuming %s: episode %d, %lld updates, %llu transitions in the replay\n",
+                  args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
+                  static_cast<unsigned long long>(buffer.size()));
+    }
+    {
+      std::ofstream cmd(args.run_dir + "/command.txt", std::ios::app);
+      for (int i = 0; i < argc; ++i) {
+        cmd << (i ? " " : "") << argv[i];
+      }
+      cmd << "\n";
+    }
+    std::printf(
+        "run %s: task %s, method %s, demos %d, pretrain %d, augmentation %d, seed %llu, "
+        "%s\n",
+        args.run_dir.c_str(), args.task.c_str(), args.method.c_str(), args.demos,
+        options.pretrain ? 1 : 0, args.augment ? 1 : 0, static_cast<unsigned long long>(args.seed),
+        coder::learning::TorchRuntime::describe().c_str());
+    RunObserver observer(args, &agent, &state);
+    coder::core::TrainingLoop loop(&env, &agent, &buffer, config, options, &observer);
+    const bool was_finished = state.finished;
+    loop.run(&state);
+    if (!was_finished) {
+      std::ofstream summary(args.run_dir + "/summary.yaml");
+      summary << "task: " << args.task << "\nmethod: " << args.method << "\ndemos: " << args.demos
+              << "\npretrain: " << (options.pretrain ? "true" : "false")
+              << "\naugmentation: " << (args.augment ? "true" : "false") << "\nseed: " << args.seed
+              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
+              << "\nupdates: " << agent.updates()
+              << "\nfinal_successes: " << observer.finalSuccesses()
+              << "\nfinal_episodes: " << observer.finalEpisodes()
+              << "\nfirst_success_episode: " << state.first_success_episode
+              << "\nfirst_success_wall_time: " << state.first_success_wall_time
+              << "\nwall_time: " << observer.elapsed() << "\n";
+      std::printf("done: %d/%d final successes, %.0f s\n", observer.finalSuccesses(),
+                  observer.finalEpisodes(), observer.elapsed());
+    } else {
+      std::printf("%s already finished; see summary.yaml\n", args.run_dir.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coder_experiment: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
