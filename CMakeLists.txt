@@ -128,7 +128,7 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
 
   coder_gtest(test_core test/core/test_action.cpp test/core/test_yaml_reader.cpp
-    test/core/test_coder_config.cpp)
+    test/core/test_coder_config.cpp test/core/test_training_loop.cpp)
   target_link_libraries(test_core coder_core)
 
   coder_gtest(test_learning test/learning/test_torch_runtime.cpp
@@ -158,6 +158,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_robot_description test/rostest/robot_description.test
     test/rostest/test_robot_description.cpp)
   target_link_libraries(test_robot_description coder_ros Eigen3::Eigen)
+
+  add_test(NAME experiment_smoke
+    COMMAND ${PROJECT_SOURCE_DIR}/test/test_experiment.sh $<TARGET_FILE:coder_experiment>
+      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/experiment_smoke)
 
   # Source checks that run with every test command.
   add_test(NAME ros_free_sources

@@ -141,6 +141,8 @@ struct SacAgent::Impl {
       pretrain_opt = std::make_unique<torch::optim::Adam>(
           makeAdam(join({trunk->parameters(), critic_proj->parameters(), {contrastive_w}}),
                    cfg.pretrain.lr, 0.9));
+    } else {
+      pretrain_opt.reset();
     }
     bc_opt = std::make_unique<torch::optim::Adam>(
         makeAdam(join({trunk->parameters(), actor->parameters()}), cfg.bc.lr, 0.9));

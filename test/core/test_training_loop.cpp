@@ -1,0 +1,301 @@
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "coder/core/error.h"
+#include "coder/core/training_loop.h"
+
+namespace coder {
+namespace core {
+namespace {
+
+// A 1-D corridor seen as a 6 x 4 x 4 image: the expert walks right and
+// succeeds after 3 steps; the time limit is 5 steps.
+class FakeEnv : public Env {
+ public:
+  void reset(std::uint64_t seed) override {
+    position_ = 0;
+    steps_ = 0;
+    seeds.push_back(seed);
+    render();
+  }
+  StepResult step(const Action& a) override {
+    a.validate();
+    position_ += a.dx > 0 ? 1 : 0;
+    ++steps_;
+    render();
+    StepResult r;
+    r.success = position_ >= 3;
+    r.reward = r.success ? 1.0F : 0.0F;
+    r.terminal = r.success;
+    r.done = r.success || steps_ >= 5;
+    return r;
+  }
+  const std::vector<std::uint8_t>& observation() override { return obs_; }
+  int channels() const override { return 6; }
+  int height() const override { return 4; }
+  int width() const override { return 4; }
+  bool hasExpert() const override { return true; }
+  Action expertAction() override { return {1, 0, 0, 0}; }
+  std::vector<std::uint64_t> seeds;
+
+ private:
+  void render() { obs_.assign(96, static_cast<std::uint8_t>(position_ * 10)); }
+  int position_ = 0;
+  int steps_ = 0;
+  std::vector<std::uint8_t> obs_;
+};
+
+// Counts what the loop asks of it; acts "right" in eval mode only.
+class FakeAgent : public Agent {
+ public:
+  std::array<float, 4> act(const std::vector<std::uint8_t>&, bool eval) override {
+    ++(eval ? eval_acts : train_acts);
+    return {eval && good ? 1.0F : -1.0F, 0, 0, 0};
+  }
+  Metrics update(const Batch& b) override {
+    EXPECT_EQ(b.size, 8);
+    ++updates_;
+    return {{"critic_loss", 1.0}};
+  }
+  Metrics pretrainStep(const Batch& frames) override {
+    EXPECT_EQ(frames.size, 4);
+    ++pretrain_steps;
+    return {{"contrastive_loss", 1.0}, {"contrastive_accuracy", 0.5}};
+  }
+  void finishPretraining() override { pretrained_ = true; }
+  Metrics behaviourCloningStep(const Batch&) override {
+    ++bc_steps;
+    return {{"bc_loss", 0.1}};
+  }
+  void save(const std::string&) const override {}
+  void load(const std::string&) override {}
+  std::int64_t updates() const override { return updates_; }
+  bool pretrained() const override { return pretrained_; }
+
+  bool good = true;
+  int eval_acts = 0, train_acts = 0, pretrain_steps = 0, bc_steps = 0;
+
+ private:
+  std::int64_t updates_ = 0;
+  bool pretrained_ = false;
+};
+
+class FakeStore : public TransitionStore {
+ public:
+  std::size_t insert(const std::vector<Transition>& ts) override {
+    for (const auto& t : ts) {
+      t.validate(6, 4, 4);
+      all.push_back(t);
+    }
+    return ts.size();
+  }
+  Batch sample(std::size_t n, double, std::mt19937_64*) const override {
+    Batch b;
+    b.size = static_cast<int>(n);
+    return b;
+  }
+  Batch sampleDemoFrames(std::size_t n, std::mt19937_64*) const override {
+    Batch b;
+    b.size = static_cast<int>(n);
+    return b;
+  }
+  std::uint64_t demoEpisodes() const override {
+    std::map<std::uint32_t, int> ids;
+    for (const auto& t : all) {
+      if (t.is_demo) {
+        ++ids[t.episode_id];
+      }
+    }
+    return ids.size();
+  }
+  std::uint64_t demoTransitions() const override {
+    std::uint64_t n = 0;
+    for (const auto& t : all) {
+      n += t.is_demo ? 1 : 0;
+    }
+    return n;
+  }
+  std::uint64_t size() const override { return all.size(); }
+  std::vector<Transition> all;
+};
+
+class Recorder : public LoopObserver {
+ public:
+  void onEpisode(const std::string& kind, int, const EpisodeOutcome&, const LoopState&,
+                 std::int64_t) override {
+    ++episodes[kind];
+  }
+  void onEvaluation(int after, int successes, int n, bool final) override {
+    evaluations.push_back({after, successes, n, final ? 1 : 0});
+  }
+  void onCheckpoint(const LoopState&) override { ++checkpoints; }
+  std::map<std::string, int> episodes;
+  std::vector<std::array<int, 4>> evaluations;
+  int checkpoints = 0;
+};
+
+CoderConfig smallConfig() {
+  CoderConfig c;
+  c.sac.batch_size = 8;
+  c.pretrain.batch_size = 4;
+  c.pretrain.iterations = 7;
+  c.bc.batch_size = 8;
+  c.bc.epochs = 3;
+  return c;
+}
+
+LoopOptions options(const std::string& method) {
+  LoopOptions o;
+  o.method = method;
+  o.demo_episodes = 2;
+  o.episodes = 4;
+  o.eval_every = 2;
+  o.eval_episodes = 3;
+  o.final_eval_episodes = 5;
+  return o;
+}
+
+TEST(TrainingLoop, CoderCollectsDemosPretrainsTrainsAndEvaluates) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
+  LoopState state;
+  loop.run(&state);
+
+  EXPECT_EQ(store.demoEpisodes(), 2U);
+  EXPECT_EQ(store.demoTransitions(), 6U);  // the expert needs 3 steps
+  EXPECT_EQ(agent.pretrain_steps, 7);
+  EXPECT_TRUE(state.pretrained);
+  EXPECT_EQ(state.episode, 4);
+  // Online episodes time out after 5 steps; one update per step once the
+  // store holds a batch (8 transitions).
+  EXPECT_EQ(store.size(), 6U + 4 * 5);
+  EXPECT_EQ(agent.updates(), static_cast<std::int64_t>(store.size()) - 7);
+  EXPECT_EQ(recorder.episodes["demo"], 2);
+  EXPECT_EQ(recorder.episodes["train"], 4);
+  ASSERT_EQ(recorder.evaluations.size(), 2U);  // after episode 2, then the final one
+  EXPECT_EQ(recorder.evaluations[0], (std::array<int, 4>{2, 3, 3, 0}));
+  EXPECT_EQ(recorder.evaluations[1], (std::array<int, 4>{4, 5, 5, 1}));
+  EXPECT_TRUE(state.finished);
+  // Transitions carry episode ids and steps; the last of an episode is done.
+  const Transition& last_demo = store.all[2];
+  EXPECT_TRUE(last_demo.is_demo && last_demo.done && last_demo.terminal);
+  EXPECT_EQ(last_demo.step, 2U);
+  EXPECT_FALSE(store.all.back().terminal);
+  EXPECT_TRUE(store.all.back().done);
+  EXPECT_NE(store.all.front().episode_id, store.all.back().episode_id);
+}
+
+TEST(TrainingLoop, RadSkipsDemosAndPretraining) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopOptions o = options("rad");
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
+  LoopState state;
+  loop.run(&state);
+  EXPECT_EQ(store.demoEpisodes(), 0U);
+  EXPECT_EQ(agent.pretrain_steps, 0);
+  EXPECT_EQ(store.size(), 20U);
+  EXPECT_EQ(agent.updates(), 20 - 7);
+}
+
+TEST(TrainingLoop, BehaviourCloningTrainsOnDemosOnly) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("bc"), &recorder);
+  LoopState state;
+  loop.run(&state);
+  // 6 demo transitions, batch 8: one step per epoch, 3 epochs.
+  EXPECT_EQ(agent.bc_steps, 3);
+  EXPECT_EQ(agent.updates(), 0);
+  EXPECT_EQ(state.episode, 0);
+  EXPECT_EQ(store.size(), 6U);
+  EXPECT_EQ(recorder.evaluations.back(), (std::array<int, 4>{0, 5, 5, 1}));
+}
+
+TEST(TrainingLoop, ResumesWithoutRepeatingFinishedPhases) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopState state;
+  state.demos_collected = 2;
+  state.pretrained = true;
+  state.episode = 3;
+  state.next_episode_id = 10;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
+  loop.run(&state);
+  EXPECT_EQ(recorder.episodes["demo"], 0);
+  EXPECT_EQ(agent.pretrain_steps, 0);
+  EXPECT_EQ(recorder.episodes["train"], 1);
+  EXPECT_EQ(store.all.front().episode_id, 10U);
+  TrainingLoop again(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
+  again.run(&state);  // finished: nothing happens
+  EXPECT_EQ(recorder.episodes["train"], 1);
+}
+
+TEST(TrainingLoop, EvaluationSeedsAreFixedAndDistinctFromTraining) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("rad"), &recorder);
+  loop.evaluate(3, 500, 0, false);
+  loop.evaluate(3, 500, 0, false);
+  EXPECT_EQ(std::vector<std::uint64_t>(env.seeds.begin(), env.seeds.begin() + 3),
+            std::vector<std::uint64_t>(env.seeds.begin() + 3, env.seeds.end()));
+  EXPECT_EQ(recorder.evaluations[0][1], 3);
+  agent.good = false;
+  EXPECT_EQ(loop.evaluate(3, 500, 0, false), 0);
+}
+
+TEST(TrainingLoop, RejectsBadOptions) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopOptions o = options("sac");
+  EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+  o = options("bc");
+  o.demo_episodes = 0;
+  EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+}
+
+TEST(LoopState, RoundTripsAndRejectsGarbage) {
+  LoopState s;
+  s.demos_collected = 10;
+  s.pretrained = true;
+  s.episode = 42;
+  s.env_steps = 1234;
+  s.next_episode_id = 53;
+  s.update_credit = 0.25;
+  s.wall_time = 99.5;
+  s.first_success_episode = 7;
+  const LoopState r = LoopState::fromText(s.toText(), "state");
+  EXPECT_EQ(r.toText(), s.toText());
+  EXPECT_THROW(LoopState::fromText("episode twelve\n", "state.txt"), Error);
+  EXPECT_THROW(LoopState::fromText("episodes 3\n", "state.txt"), Error);
+}
+
+TEST(UpdateSchedule, KeepsTheRatioAndWaitsForData) {
+  UpdateSchedule half(0.5, 4);
+  int total = 0;
+  for (std::uint64_t stored = 1; stored <= 12; ++stored) {
+    total += half.onStep(stored);
+  }
+  EXPECT_EQ(total, 4);  // 9 steps with data at 0.5 per step
+  UpdateSchedule ten(10.0, 0);
+  EXPECT_EQ(ten.onStep(1), 10);
+  EXPECT_THROW(UpdateSchedule(-1.0, 0), InvalidInput);
+}
+
+}  // namespace
+}  // namespace core
+}  // namespace coder

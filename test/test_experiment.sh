@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Smoke and resume test of coder_experiment on the simulator with a small
+# network: every method completes and writes its logs and summary; a run
+# killed with SIGKILL after its first checkpoint resumes without repeating
+# its demonstrations or pre-training.
+# Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
+set -euo pipefail
+exe=$1
+src=$2
+scratch=$3
+rm -rf "$scratch"
+mkdir -p "$scratch"
+common=(--task reach --demos 2 --episodes 2 --eval-every 1 --eval-episodes 1 --final-eval 2
+        --config "$src/test/data/smoke_coder.yaml")
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+for method in coder rad bc; do
+  dir=$scratch/$method
+  "$exe" "${common[@]}" --method "$method" --run-dir "$dir" > "$dir.log" 2>&1 ||
+    { cat "$dir.log"; fail "$method run exited non-zero"; }
+  for f in episodes.csv evals.csv summary.yaml checkpoint.pt loop_state.txt; do
+    [ -s "$dir/$f" ] || fail "$method: $f missing"
+  done
+  grep -q "^final_episodes: 2$" "$dir/summary.yaml" || fail "$method: no final evaluation of 2"
+  grep -q "final evaluation" "$dir.log" || fail "$method: no final evaluation line"
+  echo "ok: $method run"
+done
+[ "$(grep -c '^demo,' "$scratch/coder/episodes.csv")" = 2 ] || fail "coder: expected 2 demo episodes"
+[ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
+[ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
+
+# Resume: kill after the first online-episode checkpoint, then run again.
+dir=$scratch/resume
+"$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 1 --run-dir "$dir" \
+  > "$dir.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  if [ -f "$dir/loop_state.txt" ] && grep -q '^episode [1-9]' "$dir/loop_state.txt"; then
+    break
+  fi
+  sleep 0.1
+done
+kill -KILL "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+grep -q '^episode [1-9]' "$dir/loop_state.txt" || fail "resume: no checkpoint before the kill"
+"$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 1 --run-dir "$dir" \
+  > "$dir.resumed.log" 2>&1 || { cat "$dir.resumed.log"; fail "resumed run exited non-zero"; }
+grep -q "^resuming" "$dir.resumed.log" || fail "resume: did not resume"
+if grep -qE '^\[ *[0-9]+ s\] (pretrain|demo) ' "$dir.resumed.log"; then
+  fail "resume: repeated demonstrations or pre-training"
+fi
+grep -q "^training_episodes: 6$" "$dir/summary.yaml" || fail "resume: did not reach 6 episodes"
+echo "ok: resumed after SIGKILL"
+echo "3 passed, 0 failed"
