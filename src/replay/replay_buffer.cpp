@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <unordered_set>
 
 #include "coder/core/error.h"
 
@@ -90,28 +91,68 @@ ReplayBuffer::ReplayBuffer(ReplayOptions options)
                        " is outside [0, 1]");
   }
   auto visit = [this](std::uint64_t segment, const std::uint8_t* payload, std::size_t size) {
-    add(std::make_shared<const core::Transition>(decode(payload, size)), segment);
+    add(decode(payload, size), segment);
   };
   demo_log_.open(visit, &report_);
   online_log_.open(visit, &report_);
   evict();
 }
 
-void ReplayBuffer::add(const std::shared_ptr<const core::Transition>& t, std::uint64_t segment) {
-  if (t->is_demo) {
-    demos_.push_back({t, segment});
-    ++demo_episodes_[t->episode_id];
+void ReplayBuffer::add(const core::Transition& t, std::uint64_t segment) {
+  Entry e;
+  const auto key = std::make_pair(t.is_demo, t.episode_id);
+  const auto open = open_frames_.find(key);
+  if (t.step > 0 && open != open_frames_.end() && open->second.first + 1 == t.step &&
+      *open->second.second == t.obs) {
+    e.obs = open->second.second;
   } else {
-    online_.push_back({t, segment});
-    ++online_segment_live_[segment];
-    ++online_episodes_[t->episode_id];
+    e.obs = std::make_shared<const std::vector<std::uint8_t>>(t.obs);
   }
+  e.next_obs = std::make_shared<const std::vector<std::uint8_t>>(t.next_obs);
+  if (t.done) {
+    open_frames_.erase(key);
+  } else {
+    open_frames_[key] = {t.step, e.next_obs};
+  }
+  e.action = t.action;
+  e.reward = t.reward;
+  e.done = t.done;
+  e.terminal = t.terminal;
+  e.is_demo = t.is_demo;
+  e.episode_id = t.episode_id;
+  e.step = t.step;
+  e.segment = segment;
+  if (t.is_demo) {
+    ++demo_episodes_[t.episode_id];
+    demos_.push_back(std::move(e));
+  } else {
+    ++online_segment_live_[segment];
+    ++online_episodes_[t.episode_id];
+    online_.push_back(std::move(e));
+  }
+}
+
+core::Transition ReplayBuffer::toTransition(const Entry& e) const {
+  core::Transition t;
+  t.channels = options_.channels;
+  t.height = options_.height;
+  t.width = options_.width;
+  t.obs = *e.obs;
+  t.next_obs = *e.next_obs;
+  t.action = e.action;
+  t.reward = e.reward;
+  t.done = e.done;
+  t.terminal = e.terminal;
+  t.is_demo = e.is_demo;
+  t.episode_id = e.episode_id;
+  t.step = e.step;
+  return t;
 }
 
 void ReplayBuffer::evict() {
   while (!online_.empty() && demos_.size() + online_.size() > options_.capacity) {
     const Entry& oldest = online_.front();
-    auto episode = online_episodes_.find(oldest.transition->episode_id);
+    auto episode = online_episodes_.find(oldest.episode_id);
     if (--episode->second == 0) {
       online_episodes_.erase(episode);
     }
@@ -149,21 +190,21 @@ std::size_t ReplayBuffer::insert(const std::vector<core::Transition>& transition
       online_records.empty() ? 0 : online_log_.append(online_records);
   std::unique_lock<std::shared_mutex> lock(mutex_);
   for (const auto& t : transitions) {
-    add(std::make_shared<const core::Transition>(t), t.is_demo ? demo_segment : online_segment);
+    add(t, t.is_demo ? demo_segment : online_segment);
   }
   inserted_total_ += transitions.size();
   evict();
   return transitions.size();
 }
 
-void ReplayBuffer::appendTo(core::Batch* batch, const core::Transition& t) const {
-  batch->obs.insert(batch->obs.end(), t.obs.begin(), t.obs.end());
-  batch->next_obs.insert(batch->next_obs.end(), t.next_obs.begin(), t.next_obs.end());
-  const auto a = t.action.toArray();
+void ReplayBuffer::appendTo(core::Batch* batch, const Entry& e) const {
+  batch->obs.insert(batch->obs.end(), e.obs->begin(), e.obs->end());
+  batch->next_obs.insert(batch->next_obs.end(), e.next_obs->begin(), e.next_obs->end());
+  const auto a = e.action.toArray();
   batch->actions.insert(batch->actions.end(), a.begin(), a.end());
-  batch->rewards.push_back(t.reward);
-  batch->terminals.push_back(t.terminal ? 1 : 0);
-  batch->is_demo.push_back(t.is_demo ? 1 : 0);
+  batch->rewards.push_back(e.reward);
+  batch->terminals.push_back(e.terminal ? 1 : 0);
+  batch->is_demo.push_back(e.is_demo ? 1 : 0);
 }
 
 core::Batch ReplayBuffer::sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const {
@@ -203,9 +244,7 @@ core::Batch ReplayBuffer::sample(std::size_t n, double demo_fraction, std::mt199
     } else {
       index = any(*rng);
     }
-    const core::Transition& t = index < demos_.size() ? *demos_[index].transition
-                                                      : *online_[index - demos_.size()].transition;
-    appendTo(&batch, t);
+    appendTo(&batch, index < demos_.size() ? demos_[index] : online_[index - demos_.size()]);
   }
   return batch;
 }
@@ -222,8 +261,8 @@ core::Batch ReplayBuffer::sampleDemoFrames(std::size_t n, std::mt19937_64* rng) 
   batch.width = options_.width;
   std::uniform_int_distribution<std::size_t> pick(0, demos_.size() - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    const core::Transition& t = *demos_[pick(*rng)].transition;
-    batch.obs.insert(batch.obs.end(), t.obs.begin(), t.obs.end());
+    const Entry& e = demos_[pick(*rng)];
+    batch.obs.insert(batch.obs.end(), e.obs->begin(), e.obs->end());
   }
   return batch;
 }
@@ -241,6 +280,22 @@ ReplayCounts ReplayBuffer::counts() const {
   return c;
 }
 
+std::uint64_t ReplayBuffer::distinctFrames() const {
+  std::shared_lock<std::shared_mutex> lock(mutex_);
+  std::unordered_set<const void*> frames;
+  for (const auto* partition : {&demos_}) {
+    for (const auto& e : *partition) {
+      frames.insert(e.obs.get());
+      frames.insert(e.next_obs.get());
+    }
+  }
+  for (const auto& e : online_) {
+    frames.insert(e.obs.get());
+    frames.insert(e.next_obs.get());
+  }
+  return frames.size();
+}
+
 std::uint64_t ReplayBuffer::size() const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
   return demos_.size() + online_.size();
@@ -251,7 +306,7 @@ std::vector<core::Transition> ReplayBuffer::demos() const {
   std::vector<core::Transition> out;
   out.reserve(demos_.size());
   for (const auto& e : demos_) {
-    out.push_back(*e.transition);
+    out.push_back(toTransition(e));
   }
   return out;
 }

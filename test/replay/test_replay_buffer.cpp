@@ -127,6 +127,30 @@ TEST_F(ReplayBufferTest, ReloadRestoresExactlyWhatWasStored) {
   }
 }
 
+TEST_F(ReplayBufferTest, ConsecutiveStepsShareOneFrameAndReadBackExactly) {
+  // An episode whose next_obs of step t is the obs of step t + 1.
+  std::vector<core::Transition> episode;
+  for (std::uint32_t s = 0; s < 10; ++s) {
+    core::Transition t = makeTransition(5, s, true);
+    t.obs.assign(t.imageBytes(), static_cast<std::uint8_t>(s));
+    t.next_obs.assign(t.imageBytes(), static_cast<std::uint8_t>(s + 1));
+    t.done = t.terminal = s == 9;
+    episode.push_back(t);
+  }
+  {
+    ReplayBuffer buffer(options());
+    buffer.insert(episode);
+    EXPECT_EQ(buffer.distinctFrames(), 11U);  // not 20
+  }
+  ReplayBuffer reloaded(options());
+  EXPECT_EQ(reloaded.distinctFrames(), 11U);
+  const auto back = reloaded.demos();
+  ASSERT_EQ(back.size(), episode.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(ReplayBuffer::encode(back[i]), ReplayBuffer::encode(episode[i])) << i;
+  }
+}
+
 TEST_F(ReplayBufferTest, EveryAcknowledgedInsertSurvivesSigkill) {
   int pipe_fds[2];
   ASSERT_EQ(pipe(pipe_fds), 0);

@@ -68,6 +68,10 @@ class ReplayBuffer : public core::TransitionStore {
   std::uint64_t size() const override;
   const std::vector<std::string>& recoveryReport() const { return report_; }
 
+  /// Image buffers held in memory (consecutive steps of an episode share
+  /// one); O(size), for statistics and tests.
+  std::uint64_t distinctFrames() const;
+
   /// The stored demo transitions in insertion order (for export).
   std::vector<core::Transition> demos() const;
 
@@ -76,14 +80,28 @@ class ReplayBuffer : public core::TransitionStore {
   static core::Transition decode(const std::uint8_t* data, std::size_t size);
 
  private:
+  using Frame = std::shared_ptr<const std::vector<std::uint8_t>>;
+
+  // One stored transition. Within an episode, next_obs of step t and obs of
+  // step t + 1 are the same frame and share one buffer, so memory stays close
+  // to one image per transition.
   struct Entry {
-    std::shared_ptr<const core::Transition> transition;
-    std::uint64_t segment;
+    Frame obs;
+    Frame next_obs;
+    core::Action action;
+    float reward = 0.0F;
+    bool done = false;
+    bool terminal = false;
+    bool is_demo = false;
+    std::uint32_t episode_id = 0;
+    std::uint32_t step = 0;
+    std::uint64_t segment = 0;
   };
 
-  void add(const std::shared_ptr<const core::Transition>& t, std::uint64_t segment);
+  void add(const core::Transition& t, std::uint64_t segment);
   void evict();
-  void appendTo(core::Batch* batch, const core::Transition& t) const;
+  void appendTo(core::Batch* batch, const Entry& e) const;
+  core::Transition toTransition(const Entry& e) const;
 
   ReplayOptions options_;
   SegmentLog demo_log_;
@@ -97,6 +115,8 @@ class ReplayBuffer : public core::TransitionStore {
   std::map<std::uint64_t, std::size_t> online_segment_live_;  // segment -> live entries
   std::map<std::uint32_t, std::size_t> demo_episodes_;
   std::map<std::uint32_t, std::size_t> online_episodes_;
+  // Last next_obs per (is_demo, episode) still open, for frame sharing.
+  std::map<std::pair<bool, std::uint32_t>, std::pair<std::uint32_t, Frame>> open_frames_;
   std::uint64_t inserted_total_ = 0;
 };
 
