@@ -50,6 +50,7 @@ add_library(coder_core
   src/core/coder_config.cpp
   src/core/env.cpp
   src/core/episode_runner.cpp
+  src/core/memory_tuning.cpp
   src/core/training_loop.cpp
   src/core/transition.cpp
   src/core/update_schedule.cpp
@@ -102,6 +103,8 @@ target_compile_definitions(coder_sim_view PRIVATE CODER_SOURCE_DIR="${PROJECT_SO
 add_executable(coder_experiment src/tools/experiment.cpp)
 target_link_libraries(coder_experiment coder_learning coder_replay coder_sim)
 target_compile_definitions(coder_experiment PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(coder_bench_replay src/tools/bench_replay.cpp)
+target_link_libraries(coder_bench_replay coder_replay)
 add_executable(coder_bench_sim src/tools/bench_sim.cpp)
 target_link_libraries(coder_bench_sim coder_sim)
 target_compile_definitions(coder_bench_sim PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -52,3 +52,9 @@ bench-learner: build
 .PHONY: bench-sim
 bench-sim: build
 	@for task in pickup pull; do $(WS)/devel/lib/coder/coder_bench_sim --task $$task; done
+
+# Replay buffer: durable inserts/s, sample latency from a full 100,000 buffer,
+# memory per transition (needs about 6 GB of memory and 12 GB of disk).
+.PHONY: bench-replay
+bench-replay: build
+	@$(WS)/devel/lib/coder/coder_bench_replay

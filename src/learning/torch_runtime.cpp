@@ -2,12 +2,10 @@
 
 #include <ATen/Context.h>
 #include <ATen/Parallel.h>
-#include <malloc.h>
 #include <torch/version.h>
 
-#include <mutex>
-
 #include "coder/core/error.h"
+#include "coder/core/memory_tuning.h"
 
 namespace coder {
 namespace learning {
@@ -16,12 +14,7 @@ void TorchRuntime::configure(int threads) {
   if (threads < 1) {
     throw InvalidInput("torch threads: " + std::to_string(threads) + ", expected at least 1");
   }
-  static std::once_flag malloc_tuned;
-  std::call_once(malloc_tuned, [] {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    mallopt(M_TOP_PAD, 256 << 20);
-  });
+  core::tuneMalloc();
   at::set_num_threads(threads);
 }
 
