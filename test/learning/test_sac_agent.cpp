@@ -23,7 +23,8 @@ using testing::tinyConfig;
 
 class SacAgentTest : public ::testing::Test {
  protected:
-  void SetUp() override { TorchRuntime::configure(2); }
+  // One thread: ctest runs two test binaries at once on two cores.
+  void SetUp() override { TorchRuntime::configure(1); }
   std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/coder_" + name; }
 };
 
