@@ -114,11 +114,21 @@ target_link_libraries(coder_bench_learner coder_learning)
 # ---------------------------------------------------------------------------
 # The only library that includes ROS headers: message <-> core conversions.
 add_library(coder_ros
-  src/ros/conversions.cpp)
+  src/ros/conversions.cpp
+  src/ros/demo_bag.cpp
+  src/ros/replay_conversions.cpp
+  src/ros/replay_server.cpp)
 target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(coder_ros PUBLIC
   coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop ${catkin_LIBRARIES})
 add_dependencies(coder_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# ---------------------------------------------------------------------------
+# ROS nodes and ROS tools: thin mains over coder_ros.
+add_executable(replay_buffer src/nodes/replay_buffer_node.cpp)
+target_link_libraries(replay_buffer coder_ros)
+add_executable(coder_demo_bag src/nodes/demo_bag_tool.cpp)
+target_link_libraries(coder_demo_bag coder_ros)
 
 # ---------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -155,7 +165,7 @@ if(CATKIN_ENABLE_TESTING)
   coder_gtest(test_teleop test/teleop/test_joystick_state.cpp)
   target_link_libraries(test_teleop coder_teleop)
 
-  coder_gtest(test_ros_messages test/ros/test_messages.cpp)
+  coder_gtest(test_ros_messages test/ros/test_messages.cpp test/ros/test_demo_bag.cpp)
   target_link_libraries(test_ros_messages coder_ros)
 
   add_rostest_gtest(test_robot_description test/rostest/robot_description.test
@@ -165,6 +175,10 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME experiment_smoke
     COMMAND ${PROJECT_SOURCE_DIR}/test/test_experiment.sh $<TARGET_FILE:coder_experiment>
       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/experiment_smoke)
+
+  add_rostest_gtest(test_replay_buffer_node test/rostest/replay_buffer.test
+    test/rostest/test_replay_buffer_node.cpp)
+  target_link_libraries(test_replay_buffer_node coder_ros)
 
   # Source checks that run with every test command.
   add_test(NAME ros_free_sources

@@ -193,6 +193,7 @@ void TrainingLoop::trainOnline(LoopState* state) {
                           static_cast<std::uint64_t>(config_.sac.batch_size));
   schedule.setCredit(state->update_credit);
   std::uniform_real_distribution<float> uniform(-1.0F, 1.0F);
+  Metrics latest;
   while (state->episode < options_.episodes) {
     const std::uint32_t id = state->next_episode_id++;
     const EpisodeOutcome outcome = runner_.run(
@@ -209,9 +210,13 @@ void TrainingLoop::trainOnline(LoopState* state) {
           ++state->env_steps;
           const int due = schedule.onStep(store_->size());
           for (int u = 0; u < due; ++u) {
+            // Actor metrics come every other update; report the latest of each.
             const Metrics m = agent_->update(
                 store_->sample(static_cast<std::size_t>(config_.sac.batch_size), -1.0, &rng_));
-            observer_->onUpdate(agent_->updates(), m);
+            for (const auto& kv : m) {
+              latest[kv.first] = kv.second;
+            }
+            observer_->onUpdate(agent_->updates(), latest);
           }
         });
     state->update_credit = schedule.credit();
