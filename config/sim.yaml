@@ -12,3 +12,7 @@ image_size: 100               # [px] square images of each camera
 shoulder_fovy: 50             # [deg] vertical field of view, over-the-shoulder camera
 gripper_fovy: 75              # [deg] in-gripper camera
 shadows: false                # shadow maps: about 10x slower renders on llvmpipe
+terminate_on_success: false   # true ends an episode at its first success; false (default)
+                              # runs to the time limit, reward 1 on every step in the
+                              # success state: with SAC's entropy bonus a terminal
+                              # success is worth less than staying alive

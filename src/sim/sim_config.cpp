@@ -41,6 +41,7 @@ SimConfig SimConfig::load(const std::string& path) {
   r.read("shoulder_fovy", &c.shoulder_fovy, 1.0, 170.0);
   r.read("gripper_fovy", &c.gripper_fovy, 1.0, 170.0);
   r.read("shadows", &c.shadows);
+  r.read("terminate_on_success", &c.terminate_on_success);
   r.finish();
   for (int i = 0; i < 3; ++i) {
     if (c.box_min[i] >= c.box_max[i]) {

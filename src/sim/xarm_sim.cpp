@@ -190,8 +190,13 @@ SimStep XarmSim::step(const core::Action& action) {
   SimStep result;
   result.success = task_->success(model_->model(), d, arm());
   result.reward = result.success ? 1.0F : 0.0F;
-  result.timeout = !result.success && steps_ >= task_->config().episode_length;
-  result.done = result.success || result.timeout;
+  // Success ends the episode only when configured: with SAC's entropy bonus,
+  // a terminal success is worth less than staying alive, so by default the
+  // episode runs to its time limit and every step in the success state pays 1
+  // (as in gym's Fetch tasks).
+  result.terminal = result.success && config_.terminate_on_success;
+  result.timeout = !result.terminal && steps_ >= task_->config().episode_length;
+  result.done = result.terminal || result.timeout;
   return result;
 }
 

@@ -83,11 +83,13 @@ int main(int argc, char** argv) {
     std::mt19937 rng(static_cast<unsigned>(seed));
     std::uniform_real_distribution<float> u(-1.0F, 1.0F);
     coder::sim::SimStep result;
+    bool success = false;
     while (!result.done) {
       const coder::core::Action a = policy == "expert"
                                         ? sim->expertAction()
                                         : coder::core::Action{u(rng), u(rng), u(rng), u(rng)};
       result = sim->step(a);
+      success = success || result.success;
       frames.push_back(sideBySide(sim->observation(), side, scale));
     }
     cv::VideoWriter video(out + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
@@ -119,8 +121,7 @@ int main(int argc, char** argv) {
     cv::imwrite(out + ".png", sheet);
     std::printf("task %s seed %llu policy %s: %s after %d steps (%s.png, %s.avi)\n", task.c_str(),
                 static_cast<unsigned long long>(seed), policy.c_str(),
-                result.success ? "success" : "no success", sim->stepsTaken(), out.c_str(),
-                out.c_str());
+                success ? "success" : "no success", sim->stepsTaken(), out.c_str(), out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coder_sim_view: %s\n", e.what());
     return 1;

@@ -28,11 +28,13 @@ Rates successRates(const std::string& task, int episodes) {
     for (int pass = 0; pass < 2; ++pass) {
       sim->reset(1000 + e);
       SimStep step;
+      bool success = false;
       while (!step.done) {
         step = sim->step(pass == 0 ? sim->expertAction()
                                    : core::Action{u(rng), u(rng), u(rng), u(rng)});
+        success = success || step.success;
       }
-      (pass == 0 ? rates.expert : rates.random) += step.success ? 1 : 0;
+      (pass == 0 ? rates.expert : rates.random) += success ? 1 : 0;
     }
   }
   return rates;
@@ -57,8 +59,8 @@ TEST_P(PerTask, SuccessIsNotDetectedAtTheStart) {
     SimStep step;
     while (!step.done) {
       step = sim->step(core::Action{0, 0, 0, 1});
+      EXPECT_FALSE(step.success) << "seed " << seed << " step " << sim->stepsTaken();
     }
-    EXPECT_FALSE(step.success) << "seed " << seed;
     EXPECT_TRUE(step.timeout);
     EXPECT_EQ(sim->stepsTaken(), sim->task().config().episode_length);
   }
@@ -66,6 +68,33 @@ TEST_P(PerTask, SuccessIsNotDetectedAtTheStart) {
 
 INSTANTIATE_TEST_SUITE_P(Tasks, PerTask,
                          ::testing::Values("reach", "pickup", "move", "pull", "switch", "drawer"));
+
+TEST(XarmSim, SuccessPaysEveryStepAndEndsTheEpisodeOnlyWhenConfigured) {
+  for (bool terminate : {false, true}) {
+    SimConfig config = SimConfig::load(kRoot + "/config/sim.yaml");
+    config.terminate_on_success = terminate;
+    XarmSim sim(config, "reach", TaskConfig::load(kRoot + "/config/tasks/reach.yaml"), kRoot,
+                false);
+    sim.reset(4);
+    SimStep step;
+    int successes = 0;
+    while (!step.done) {
+      step = sim.step(sim.expertAction());
+      successes += step.success ? 1 : 0;
+      EXPECT_EQ(step.reward, step.success ? 1.0F : 0.0F);
+    }
+    if (terminate) {
+      EXPECT_TRUE(step.terminal);
+      EXPECT_EQ(successes, 1);
+      EXPECT_LT(sim.stepsTaken(), 50);
+    } else {
+      EXPECT_FALSE(step.terminal);
+      EXPECT_TRUE(step.timeout);
+      EXPECT_EQ(sim.stepsTaken(), 50);
+      EXPECT_GT(successes, 30) << "the expert stays at the block";
+    }
+  }
+}
 
 TEST(XarmSim, ActionMovesTheTcpAndTheTargetIsClampedToTheBox) {
   auto sim = XarmSim::fromPackage(kRoot, "reach", false);

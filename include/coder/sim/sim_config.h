@@ -15,11 +15,12 @@ struct SimConfig {
   std::array<double, 3> box_min{{0.23, -0.20, 0.015}};  ///< [m] workspace box, base frame
   std::array<double, 3> box_max{{0.57, 0.20, 0.25}};    ///< [m]
   std::array<double, 3> home{{0.40, 0.0, 0.15}};        ///< [m] TCP position after reset
-  double finger_open = 0.04;    ///< [m] travel of each finger when fully open
-  int image_size = 100;         ///< [px] square camera images
-  double shoulder_fovy = 50.0;  ///< [deg] vertical field of view
-  double gripper_fovy = 75.0;   ///< [deg]
-  bool shadows = false;         ///< shadow maps (about 10x slower on llvmpipe)
+  double finger_open = 0.04;          ///< [m] travel of each finger when fully open
+  int image_size = 100;               ///< [px] square camera images
+  double shoulder_fovy = 50.0;        ///< [deg] vertical field of view
+  double gripper_fovy = 75.0;         ///< [deg]
+  bool shadows = false;               ///< shadow maps (about 10x slower on llvmpipe)
+  bool terminate_on_success = false;  ///< end the episode at its first success
 
   /// @throws ConfigError naming the file and key.
   static SimConfig load(const std::string& path);

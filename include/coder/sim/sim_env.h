@@ -17,7 +17,7 @@ class SimEnv : public core::Env {
   void reset(std::uint64_t seed) override { sim_->reset(seed); }
   core::StepResult step(const core::Action& action) override {
     const SimStep s = sim_->step(action);
-    return {s.reward, s.success, s.done, s.success};
+    return {s.reward, s.success, s.done, s.terminal};
   }
   const std::vector<std::uint8_t>& observation() override { return sim_->observation(); }
   int channels() const override { return 6; }

@@ -18,10 +18,11 @@ namespace sim {
 
 /// Outcome of one simulated step.
 struct SimStep {
-  float reward = 0.0F;   ///< sparse: 1 when the task is complete
-  bool success = false;  ///< the task's success detector
-  bool done = false;     ///< success (terminal) or the episode length reached
-  bool timeout = false;  ///< done because of the episode length only
+  float reward = 0.0F;    ///< sparse: 1 while the task is complete, else 0
+  bool success = false;   ///< the task's success detector, this step
+  bool terminal = false;  ///< success ended the episode (terminate_on_success)
+  bool done = false;      ///< terminal or the episode length reached
+  bool timeout = false;   ///< done because of the episode length
 };
 
 /// The MuJoCo xArm 6 with its gripper, the tray and one task's objects, two
