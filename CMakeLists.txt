@@ -17,7 +17,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 set(CODER_ROS_DEPS
-  roscpp rosbag std_msgs std_srvs sensor_msgs geometry_msgs visualization_msgs
+  roscpp roslib rosbag std_msgs std_srvs sensor_msgs geometry_msgs visualization_msgs
   tf2 tf2_ros cv_bridge image_transport)
 find_package(catkin REQUIRED COMPONENTS ${CODER_ROS_DEPS} message_generation)
 find_package(Torch REQUIRED)
@@ -32,7 +32,7 @@ add_message_files(FILES
   Action.msg ArmState.msg Transition.msg PackedBatch.msg ReplayStats.msg
   PolicyWeights.msg TrainingStats.msg EpisodeResult.msg)
 add_service_files(FILES
-  Step.srv Reset.srv Stop.srv ClearError.srv Insert.srv Sample.srv Stats.srv)
+  Step.srv Reset.srv Stop.srv ClearError.srv Expert.srv Insert.srv Sample.srv Stats.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime ${CODER_ROS_DEPS})
@@ -117,7 +117,8 @@ add_library(coder_ros
   src/ros/conversions.cpp
   src/ros/demo_bag.cpp
   src/ros/replay_conversions.cpp
-  src/ros/replay_server.cpp)
+  src/ros/replay_server.cpp
+  src/ros/sim_arm_server.cpp)
 target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(coder_ros PUBLIC
   coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop ${catkin_LIBRARIES})
@@ -127,6 +128,8 @@ add_dependencies(coder_ros ${PROJECT_NAME}_generate_messages_cpp)
 # ROS nodes and ROS tools: thin mains over coder_ros.
 add_executable(replay_buffer src/nodes/replay_buffer_node.cpp)
 target_link_libraries(replay_buffer coder_ros)
+add_executable(xarm_sim src/nodes/xarm_sim_node.cpp)
+target_link_libraries(xarm_sim coder_ros)
 add_executable(coder_demo_bag src/nodes/demo_bag_tool.cpp)
 target_link_libraries(coder_demo_bag coder_ros)
 
@@ -179,6 +182,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_replay_buffer_node test/rostest/replay_buffer.test
     test/rostest/test_replay_buffer_node.cpp)
   target_link_libraries(test_replay_buffer_node coder_ros)
+
+  add_rostest_gtest(test_xarm_sim_node test/rostest/xarm_sim.test
+    test/rostest/test_xarm_sim_node.cpp)
+  target_link_libraries(test_xarm_sim_node coder_ros)
 
   # Source checks that run with every test command.
   add_test(NAME ros_free_sources

@@ -17,6 +17,7 @@
   <exec_depend>message_runtime</exec_depend>
 
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>rosbag</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>

@@ -38,23 +38,7 @@ struct Renderer::Gl {
   EGLContext context = EGL_NO_CONTEXT;
 
   Gl() {
-    // llvmpipe: rasterise in the calling thread. Its worker threads cost more
-    // than they save on 100 x 100 images (1.10 vs 1.37 ms for two cameras).
-    setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (get_platform_display == nullptr) {
-      throw SimError("EGL has no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)");
-    }
-    display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display == EGL_NO_DISPLAY) {
-      throw SimError(eglError("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)"));
-    }
-    EGLint major = 0;
-    EGLint minor = 0;
-    if (eglInitialize(display, &major, &minor) != EGL_TRUE) {
-      throw SimError(eglError("eglInitialize"));
-    }
+    display = sharedDisplay();
     if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
       throw SimError(eglError("eglBindAPI(EGL_OPENGL_API)"));
     }
@@ -80,14 +64,38 @@ struct Renderer::Gl {
     }
   }
 
+  // The display is shared by every renderer of the process and never
+  // terminated: eglTerminate would invalidate the other renderers' contexts.
   ~Gl() {
     if (context != EGL_NO_CONTEXT) {
       eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(display, context);
     }
-    if (display != EGL_NO_DISPLAY) {
-      eglTerminate(display);
-    }
+  }
+
+  static EGLDisplay sharedDisplay() {
+    static const EGLDisplay kDisplay = [] {
+      // llvmpipe: rasterise in the calling thread. Its worker threads cost more
+      // than they save on 100 x 100 images (1.10 vs 1.37 ms for two cameras).
+      setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+      auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+          eglGetProcAddress("eglGetPlatformDisplayEXT"));
+      if (get_platform_display == nullptr) {
+        throw SimError("EGL has no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)");
+      }
+      EGLDisplay d =
+          get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+      if (d == EGL_NO_DISPLAY) {
+        throw SimError(eglError("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)"));
+      }
+      EGLint major = 0;
+      EGLint minor = 0;
+      if (eglInitialize(d, &major, &minor) != EGL_TRUE) {
+        throw SimError(eglError("eglInitialize"));
+      }
+      return d;
+    }();
+    return kDisplay;
   }
 };
 
@@ -117,6 +125,12 @@ Renderer::Renderer(const mjModel* model, int width, int height, bool shadows)
 }
 
 Renderer::~Renderer() {
+  // MuJoCo frees its GL objects in the current context: make it ours.
+  try {
+    gl_->makeCurrent();
+  } catch (const SimError&) {
+    // Nothing to free into; the context is gone with its objects.
+  }
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
 }

@@ -1,0 +1,181 @@
+#include "coder/ros/sim_arm_server.h"
+
+#include <ros/package.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
+
+#include <cmath>
+
+#include "coder/core/error.h"
+#include "coder/ros/conversions.h"
+
+namespace coder {
+namespace bridge {
+
+namespace {
+
+sensor_msgs::CameraInfo cameraInfo(int side, double fovy_deg, const std_msgs::Header& header) {
+  sensor_msgs::CameraInfo info;
+  info.header = header;
+  info.width = info.height = static_cast<std::uint32_t>(side);
+  info.distortion_model = "plumb_bob";
+  info.D = {0, 0, 0, 0, 0};
+  const double f = 0.5 * side / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+  const double c = 0.5 * side;
+  info.K = {f, 0, c, 0, f, c, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {f, 0, c, 0, 0, f, c, 0, 0, 0, 1, 0};
+  return info;
+}
+
+}  // namespace
+
+SimArmServer::SimArmServer(ros::NodeHandle nh, ros::NodeHandle private_nh) {
+  private_nh.param<std::string>("package_root", package_root_, ros::package::getPath("coder"));
+  private_nh.param<std::string>("task", task_, "pickup");
+  int seed = 0;
+  private_nh.param("seed", seed, 0);
+  next_seed_ = seed;
+  sim_ = sim::XarmSim::fromPackage(package_root_, task_);
+  sim_->reset(static_cast<std::uint64_t>(next_seed_++));
+  state_pub_ = nh.advertise<coder::ArmState>("xarm/state", 1, true);
+  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 1);
+  success_pub_ = nh.advertise<std_msgs::Bool>("xarm/success", 1, true);
+  shoulder_pub_ = nh.advertise<sensor_msgs::Image>("camera_shoulder/image_raw", 1);
+  shoulder_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_shoulder/camera_info", 1);
+  gripper_pub_ = nh.advertise<sensor_msgs::Image>("camera_gripper/image_raw", 1);
+  gripper_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_gripper/camera_info", 1);
+  step_srv_ = nh.advertiseService("xarm/step", &SimArmServer::step, this);
+  reset_srv_ = nh.advertiseService("xarm/reset", &SimArmServer::reset, this);
+  stop_srv_ = nh.advertiseService("xarm/stop", &SimArmServer::stop, this);
+  clear_srv_ = nh.advertiseService("xarm/clear_error", &SimArmServer::clearError, this);
+  expert_srv_ = nh.advertiseService("xarm/expert", &SimArmServer::expert, this);
+  publishAll(false);
+  ROS_INFO_STREAM("xarm_sim: task " << task_ << ", seed " << seed << ", "
+                                    << sim_->config().image_size << " px cameras");
+}
+
+sensor_msgs::Image SimArmServer::image(const std::vector<std::uint8_t>& obs, int camera,
+                                       const ros::Time& stamp, const std::string& frame) const {
+  const int side = sim_->config().image_size;
+  const std::size_t plane = static_cast<std::size_t>(side) * side;
+  sensor_msgs::Image img;
+  img.header.stamp = stamp;
+  img.header.frame_id = frame;
+  img.height = img.width = static_cast<std::uint32_t>(side);
+  img.encoding = "rgb8";
+  img.step = static_cast<std::uint32_t>(3 * side);
+  img.data.resize(3 * plane);
+  for (std::size_t i = 0; i < plane; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      img.data[3 * i + c] = obs[(3 * camera + c) * plane + i];
+    }
+  }
+  return img;
+}
+
+coder::ArmState SimArmServer::publishAll(bool success) {
+  const ros::Time stamp = ros::Time::now();
+  const sim::ArmReadout arm = sim_->arm();
+  coder::ArmState state;
+  state.header.stamp = stamp;
+  state.header.frame_id = "link_base";
+  state.ee_position.x = arm.tcp[0];
+  state.ee_position.y = arm.tcp[1];
+  state.ee_position.z = arm.tcp[2];
+  state.gripper_aperture = static_cast<float>(arm.aperture);
+  state.stopped = stopped_;
+  state_pub_.publish(state);
+
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = sim::XarmSim::jointNames();
+  joints.position = sim_->jointPositions();
+  joints_pub_.publish(joints);
+
+  std_msgs::Bool ok;
+  ok.data = success;
+  success_pub_.publish(ok);
+
+  const auto& obs = sim_->observation();
+  const auto shoulder = image(obs, 0, stamp, "camera_shoulder_optical_frame");
+  const auto gripper = image(obs, 1, stamp, "camera_gripper_optical_frame");
+  shoulder_info_pub_.publish(
+      cameraInfo(sim_->config().image_size, sim_->config().shoulder_fovy, shoulder.header));
+  gripper_info_pub_.publish(
+      cameraInfo(sim_->config().image_size, sim_->config().gripper_fovy, gripper.header));
+  shoulder_pub_.publish(shoulder);
+  gripper_pub_.publish(gripper);
+  return state;
+}
+
+bool SimArmServer::step(coder::Step::Request& req, coder::Step::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (stopped_) {
+    res.ok = false;
+    res.message = "arm is stopped: call xarm/clear_error first";
+    res.state.stopped = true;
+    return true;
+  }
+  try {
+    const sim::SimStep s = sim_->step(fromMsg(req.action));
+    res.ok = true;
+    res.reward = s.reward;
+    res.success = s.success;
+    res.state = publishAll(s.success);
+  } catch (const Error& e) {
+    res.ok = false;
+    res.message = e.what();
+    ROS_WARN_STREAM("xarm/step refused: " << e.what());
+  }
+  return true;
+}
+
+bool SimArmServer::reset(coder::Reset::Request& req, coder::Reset::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  try {
+    if (!req.task.empty() && req.task != task_) {
+      auto replacement = sim::XarmSim::fromPackage(package_root_, req.task);
+      sim_ = std::move(replacement);
+      task_ = req.task;
+    }
+    const std::int64_t seed = req.seed >= 0 ? req.seed : next_seed_;
+    next_seed_ = seed + 1;
+    sim_->reset(static_cast<std::uint64_t>(seed));
+    res.ok = true;
+    res.state = publishAll(false);
+  } catch (const Error& e) {
+    res.ok = false;
+    res.message = e.what();
+    ROS_WARN_STREAM("xarm/reset refused: " << e.what());
+  }
+  return true;
+}
+
+bool SimArmServer::stop(coder::Stop::Request&, coder::Stop::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopped_ = true;
+  res.ok = true;
+  res.message = "stopped; xarm/clear_error resumes";
+  publishAll(false);
+  return true;
+}
+
+bool SimArmServer::clearError(coder::ClearError::Request&, coder::ClearError::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopped_ = false;
+  res.ok = true;
+  res.state = publishAll(false);
+  return true;
+}
+
+bool SimArmServer::expert(coder::Expert::Request&, coder::Expert::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.action = toMsg(sim_->expertAction());
+  res.ok = true;
+  return true;
+}
+
+}  // namespace bridge
+}  // namespace coder
