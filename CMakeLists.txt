@@ -37,6 +37,7 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime ${CODER_ROS_DEPS})
 
+
 # ---------------------------------------------------------------------------
 # ROS-free libraries. They see only include/ and their own dependencies: no
 # catkin include directories and no generated message headers, so a ROS
@@ -117,7 +118,11 @@ add_library(coder_ros
   src/ros/conversions.cpp
   src/ros/demo_bag.cpp
   src/ros/replay_conversions.cpp
+  src/ros/actor_server.cpp
+  src/ros/learner_server.cpp
   src/ros/replay_server.cpp
+  src/ros/ros_arm_env.cpp
+  src/ros/ros_replay_store.cpp
   src/ros/sim_arm_server.cpp)
 target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(coder_ros PUBLIC
@@ -130,6 +135,10 @@ add_executable(replay_buffer src/nodes/replay_buffer_node.cpp)
 target_link_libraries(replay_buffer coder_ros)
 add_executable(xarm_sim src/nodes/xarm_sim_node.cpp)
 target_link_libraries(xarm_sim coder_ros)
+add_executable(actor src/nodes/actor_node.cpp)
+target_link_libraries(actor coder_ros)
+add_executable(learner src/nodes/learner_node.cpp)
+target_link_libraries(learner coder_ros)
 add_executable(coder_demo_bag src/nodes/demo_bag_tool.cpp)
 target_link_libraries(coder_demo_bag coder_ros)
 
@@ -197,3 +206,16 @@ if(CATKIN_ENABLE_TESTING)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endif()
+
+# ---------------------------------------------------------------------------
+# Install space. `roslaunch coder <file>` searches the package's source
+# directory recursively, following symlinks, and catkin_ws/src/coder links back
+# to the repository root: from the devel space that search never ends cleanly.
+# The install space has no such loop, so the launch files are used from there
+# (make train sources catkin_ws/install/setup.bash).
+install(TARGETS coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop coder_ros
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS replay_buffer xarm_sim actor learner coder_demo_bag coder_experiment
+  coder_policy_act coder_sim_view
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -21,7 +21,10 @@ CATKIN_MAKE := cd $(WS) && catkin_make -j$(JOBS) \
 	-DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPYTHON_EXECUTABLE=/usr/bin/python3 \
 	-DCATKIN_ENABLE_TESTING=ON $(CATKIN_ARGS)
 
-.PHONY: deps build test lint format clean
+.PHONY: deps build test lint format clean train
+
+TASK ?= pickup
+TRAIN_ARGS ?=
 
 deps:
 	@scripts/install_deps.sh
@@ -32,6 +35,13 @@ build: deps
 test: build
 	+$(CATKIN_MAKE) tests
 	@scripts/run_tests.sh $(WS)/build
+
+# Training in the simulator: the whole ROS graph (xarm_sim, replay_buffer,
+# learner, actor). Extra roslaunch arguments: TRAIN_ARGS="rviz:=true demos:=5".
+train: build
+	+$(CATKIN_MAKE) install >/dev/null
+	@set +u; source $(WS)/install/setup.bash; set -u; \
+	  roslaunch coder train.launch task:=$(TASK) $(TRAIN_ARGS)
 
 lint: build
 	@scripts/lint.sh

@@ -118,10 +118,10 @@ void TrainingLoop::run(LoopState* state) {
   if (options_.method != "rad") {
     collectDemos(state);
   }
-  if (options_.method == "bc") {
+  if (options_.method == "bc" && options_.learn) {
     trainBehaviourCloning(state);
-  } else {
-    if (options_.method == "coder" && options_.pretrain) {
+  } else if (options_.method != "bc") {
+    if (options_.method == "coder" && options_.pretrain && options_.learn) {
       pretrainEncoder(state);
     }
     trainOnline(state);
@@ -194,7 +194,9 @@ void TrainingLoop::trainOnline(LoopState* state) {
   schedule.setCredit(state->update_credit);
   std::uniform_real_distribution<float> uniform(-1.0F, 1.0F);
   Metrics latest;
-  while (state->episode < options_.episodes) {
+  // An acting-only loop with episodes 0 runs until its Env stops it.
+  const bool forever = !options_.learn && options_.episodes == 0;
+  while (forever || state->episode < options_.episodes) {
     const std::uint32_t id = state->next_episode_id++;
     const EpisodeOutcome outcome = runner_.run(
         kTrainSeeds + options_.seed * kSeedStride + static_cast<std::uint64_t>(state->episode),
@@ -208,7 +210,7 @@ void TrainingLoop::trainOnline(LoopState* state) {
         [&](const Transition& t) {
           store_->insert({t});
           ++state->env_steps;
-          const int due = schedule.onStep(store_->size());
+          const int due = options_.learn ? schedule.onStep(store_->size()) : 0;
           for (int u = 0; u < due; ++u) {
             // Actor metrics come every other update; report the latest of each.
             const Metrics m = agent_->update(

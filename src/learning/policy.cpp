@@ -54,7 +54,7 @@ Policy Policy::fromFile(const std::string& path) {
   return fromBytes(std::vector<std::uint8_t>(data.begin(), data.end()), path);
 }
 
-std::array<float, 4> Policy::act(const std::vector<std::uint8_t>& obs) {
+std::array<float, 4> Policy::act(const std::vector<std::uint8_t>& obs, bool sample) {
   Impl& m = *impl_;
   const int side = m.cfg.observation.image_size;
   const int crop = m.cfg.observation.crop_size;
@@ -68,7 +68,8 @@ std::array<float, 4> Policy::act(const std::vector<std::uint8_t>& obs) {
   ImageCrop::center(obs.data(), 1, channels(), side, side, crop, m.crop.data());
   torch::NoGradGuard no_grad;
   const torch::Tensor x = imagesToTensor(&m.crop, 1, channels(), crop, torch::kCPU);
-  const torch::Tensor a = m.actor->forward(m.trunk->forward(x), false).mu.contiguous();
+  const ActorOutput out = m.actor->forward(m.trunk->forward(x), sample);
+  const torch::Tensor a = (sample ? out.pi : out.mu).contiguous();
   std::array<float, 4> action{};
   std::copy(a.data_ptr<float>(), a.data_ptr<float>() + 4, action.begin());
   return action;

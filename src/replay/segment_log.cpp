@@ -61,8 +61,15 @@ void syncDirectory(const std::string& directory) {
 
 SegmentLog::SegmentLog(std::string directory, std::string prefix, std::size_t segment_bytes)
     : directory_(std::move(directory)), prefix_(std::move(prefix)), segment_bytes_(segment_bytes) {
-  if (::mkdir(directory_.c_str(), 0755) != 0 && errno != EEXIST) {
-    ioFail(directory_, "cannot create replay directory");
+  // Create the directory and any missing parents.
+  for (std::size_t slash = directory_.find('/', 1);; slash = directory_.find('/', slash + 1)) {
+    const std::string part = directory_.substr(0, slash);
+    if (!part.empty() && ::mkdir(part.c_str(), 0755) != 0 && errno != EEXIST) {
+      ioFail(part, "cannot create replay directory");
+    }
+    if (slash == std::string::npos) {
+      break;
+    }
   }
 }
 

@@ -79,6 +79,14 @@ TEST_F(ReplayBufferTest, EvictionRemovesOldestOnlineAndNeverDemos) {
   EXPECT_EQ(reloaded.counts().online_transitions, 10U);
 }
 
+TEST_F(ReplayBufferTest, CreatesMissingParentDirectories) {
+  ReplayOptions o = options();
+  o.directory = dir_ + "/run/a/replay";
+  ReplayBuffer buffer(o);
+  buffer.insert({makeTransition(1, 0, true)});
+  EXPECT_EQ(ReplayBuffer(o).counts().demo_transitions, 1U);
+}
+
 TEST_F(ReplayBufferTest, DemoFractionIsRespected) {
   ReplayBuffer buffer(options());
   std::vector<core::Transition> batch;

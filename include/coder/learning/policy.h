@@ -23,8 +23,10 @@ class Policy {
   Policy(Policy&& other) noexcept;
   Policy& operator=(Policy&& other) noexcept;
 
-  /// @throws InvalidInput when obs is not channels x image_size x image_size bytes.
-  std::array<float, 4> act(const std::vector<std::uint8_t>& obs);
+  /// Deterministic (tanh of the mean) unless `sample`, which draws from the
+  /// policy for exploration. @throws InvalidInput when obs is not
+  /// channels x image_size x image_size bytes.
+  std::array<float, 4> act(const std::vector<std::uint8_t>& obs, bool sample = false);
 
   std::uint64_t version() const;
   int imageSize() const;

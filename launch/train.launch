@@ -1,0 +1,40 @@
+<launch>
+  <!-- The whole CoDER pipeline: arm (simulated by default), replay buffer,
+       learner and actor. In the simulator, missing demonstrations are
+       collected first with the scripted expert. -->
+  <arg name="task" default="pickup" doc="reach, pickup, move, pull, switch or drawer"/>
+  <arg name="sim" default="true" doc="true: MuJoCo xArm; false: the real arm at robot_ip"/>
+  <arg name="robot_ip" default="" doc="controller address of the real xArm (sim:=false)"/>
+  <arg name="rviz" default="false" doc="start rviz with rviz/coder.rviz"/>
+  <arg name="demos" default="10" doc="demonstration episodes before training"/>
+  <arg name="run_dir" default="$(env HOME)/.ros/coder/$(arg task)"
+       doc="replay log, checkpoints and logs of this run"/>
+  <arg name="config" default="$(find coder)/config/coder.yaml" doc="algorithm hyperparameters"/>
+  <arg name="episodes" default="0" doc="training episodes of the actor; 0 runs until stopped"/>
+
+  <group if="$(arg sim)">
+    <include file="$(find coder)/launch/sim.launch">
+      <arg name="task" value="$(arg task)"/>
+    </include>
+  </group>
+  <group unless="$(arg sim)">
+    <!-- The real-arm driver is not part of coder yet: refuse loudly. -->
+    <node name="xarm_driver_missing" pkg="rostopic" type="rostopic" required="true"
+          args="echo -n 1 /coder_real_arm_driver_is_not_implemented_yet" output="screen"/>
+  </group>
+
+  <node name="replay_buffer" pkg="coder" type="replay_buffer" output="screen" required="true">
+    <param name="directory" value="$(arg run_dir)/replay"/>
+  </node>
+  <node name="learner" pkg="coder" type="learner" output="screen">
+    <param name="config" value="$(arg config)"/>
+    <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="demos" value="$(arg demos)"/>
+  </node>
+  <node name="actor" pkg="coder" type="actor" output="screen">
+    <param name="task" value="$(arg task)"/>
+    <param name="demos" value="$(arg demos)"/>
+    <param name="episodes" value="$(arg episodes)"/>
+  </node>
+  <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find coder)/rviz/coder.rviz"/>
+</launch>

@@ -1,0 +1,135 @@
+#include "coder/ros/actor_server.h"
+
+#include <coder/EpisodeResult.h>
+
+#include "coder/core/error.h"
+
+namespace coder {
+namespace bridge {
+
+void PolicyAgent::setPolicy(const std::vector<std::uint8_t>& bytes, std::uint64_t version) {
+  auto policy = std::make_unique<learning::Policy>(
+      learning::Policy::fromBytes(bytes, "learner/policy version " + std::to_string(version)));
+  std::lock_guard<std::mutex> lock(mutex_);
+  policy_ = std::move(policy);
+  version_ = version;
+}
+
+std::uint64_t PolicyAgent::version() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return version_;
+}
+
+std::array<float, 4> PolicyAgent::act(const std::vector<std::uint8_t>& obs, bool eval) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!policy_) {
+    std::uniform_real_distribution<float> u(-1.0F, 1.0F);
+    return {u(rng_), u(rng_), u(rng_), u(rng_)};
+  }
+  return policy_->act(obs, !eval);
+}
+
+core::Metrics PolicyAgent::update(const core::Batch&) {
+  throw Error("the actor does not learn; updates run in the learner node");
+}
+core::Metrics PolicyAgent::pretrainStep(const core::Batch&) {
+  throw Error("the actor does not learn; pre-training runs in the learner node");
+}
+core::Metrics PolicyAgent::behaviourCloningStep(const core::Batch&) {
+  throw Error("the actor does not learn; behaviour cloning runs in the learner node");
+}
+
+namespace {
+
+// Publishes each episode and logs a line a person can read.
+class EpisodeReporter : public core::LoopObserver {
+ public:
+  EpisodeReporter(ros::Publisher* pub, std::string task, PolicyAgent* agent)
+      : pub_(pub), task_(std::move(task)), agent_(agent) {}
+
+  void onEpisode(const std::string& kind, int index, const core::EpisodeOutcome& o,
+                 const core::LoopState&, std::int64_t) override {
+    coder::EpisodeResult r;
+    r.header.stamp = ros::Time::now();
+    r.task = task_;
+    r.episode = static_cast<std::uint32_t>(index);
+    r.evaluation = kind == "eval";
+    r.success = o.success;
+    r.episode_return = o.episode_return;
+    r.steps = static_cast<std::uint32_t>(o.steps);
+    r.wall_time = static_cast<float>(o.wall_time);
+    r.policy_version = agent_->version();
+    pub_->publish(r);
+    ROS_INFO("%s episode %d: success %d, return %.0f, %d steps, %.1f s, policy version %llu",
+             kind.c_str(), index, o.success ? 1 : 0, o.episode_return, o.steps, o.wall_time,
+             static_cast<unsigned long long>(r.policy_version));
+  }
+  void onEvaluation(int after, int successes, int episodes, bool) override {
+    ROS_INFO("evaluation after %d episodes: %d/%d successes (policy version %llu)", after,
+             successes, episodes, static_cast<unsigned long long>(agent_->version()));
+  }
+
+ private:
+  ros::Publisher* pub_;
+  std::string task_;
+  PolicyAgent* agent_;
+};
+
+}  // namespace
+
+ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), agent_(static_cast<std::uint64_t>(private_nh.param("seed", 0)) + 1) {
+  private_nh.param<std::string>("task", task_, "pickup");
+  options_.method = "coder";
+  options_.learn = false;
+  options_.pretrain = false;
+  private_nh.param("demos", options_.demo_episodes, 10);
+  private_nh.param("episodes", options_.episodes, 0);
+  private_nh.param("eval_every", options_.eval_every, 10);
+  private_nh.param("eval_episodes", options_.eval_episodes, 10);
+  private_nh.param("final_eval_episodes", options_.final_eval_episodes, 30);
+  int seed = 0;
+  private_nh.param("seed", seed, 0);
+  options_.seed = static_cast<std::uint64_t>(seed);
+  private_nh.param("episode_length", episode_length_, 50);
+  private_nh.param("image_size", image_size_, 100);
+  private_nh.param("image_timeout", image_timeout_, 10.0);
+  options_.validate();
+  episode_pub_ = nh_.advertise<coder::EpisodeResult>("actor/episode", 10);
+  policy_sub_ = nh_.subscribe("learner/policy", 1, &ActorServer::onPolicy, this);
+}
+
+void ActorServer::onPolicy(const coder::PolicyWeights::ConstPtr& msg) {
+  try {
+    agent_.setPolicy(msg->data, msg->version);
+    ROS_INFO_STREAM("actor: acting with policy version " << msg->version << " (" << msg->updates
+                                                         << " updates)");
+  } catch (const Error& e) {
+    ROS_ERROR_STREAM("actor: ignoring policy version " << msg->version << ": " << e.what());
+  }
+}
+
+void ActorServer::run() {
+  RosReplayStore::waitForServices(600.0);
+  waitForNamedServices({"xarm/reset", "xarm/step"}, 600.0);
+  RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
+  RosReplayStore store;
+  EpisodeReporter reporter(&episode_pub_, task_, &agent_);
+  core::CoderConfig config;
+  core::TrainingLoop loop(&env, &agent_, &store, config, options_, &reporter);
+  core::LoopState state;
+  state.demos_collected = static_cast<int>(store.demoEpisodes());
+  ROS_INFO_STREAM("actor: task " << task_ << ", " << state.demos_collected << "/"
+                                 << options_.demo_episodes
+                                 << " demonstrations in the replay buffer");
+  ros::Timer watchdog = nh_.createTimer(ros::Duration(5.0), [this](const ros::TimerEvent&) {
+    if (agent_.version() > 0 && policy_sub_.getNumPublishers() == 0) {
+      ROS_WARN_THROTTLE(60.0, "actor: the learner is gone; acting with policy version %llu",
+                        static_cast<unsigned long long>(agent_.version()));
+    }
+  });
+  loop.run(&state);
+}
+
+}  // namespace bridge
+}  // namespace coder

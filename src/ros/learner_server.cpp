@@ -1,0 +1,190 @@
+#include "coder/ros/learner_server.h"
+
+#include <ros/package.h>
+#include <sys/stat.h>
+
+#include <coder/PolicyWeights.h>
+#include <coder/TrainingStats.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "coder/core/error.h"
+
+namespace coder {
+namespace bridge {
+
+namespace {
+
+float metric(const core::Metrics& m, const char* key) {
+  const auto it = m.find(key);
+  return it == m.end() ? NAN : static_cast<float>(it->second);
+}
+
+}  // namespace
+
+LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_(nh) {
+  std::string config_path;
+  private_nh.param<std::string>("config", config_path,
+                                ros::package::getPath("coder") + "/config/coder.yaml");
+  config_ = core::CoderConfig::load(config_path);
+  private_nh.param<std::string>("run_dir", run_dir_, "/tmp/coder_run");
+  private_nh.param("demos", demos_, 10);
+  private_nh.param("publish_every", publish_every_, 100);
+  private_nh.param("checkpoint_every", checkpoint_every_, 500);
+  if (publish_every_ < 1 || checkpoint_every_ < 1 || demos_ < 0) {
+    throw ConfigError("learner: ~publish_every and ~checkpoint_every must be >= 1, ~demos >= 0");
+  }
+  ::mkdir(run_dir_.c_str(), 0755);
+  agent_ = std::make_unique<learning::SacAgent>(config_);
+  const std::string ckpt = run_dir_ + "/learner_checkpoint.pt";
+  if (std::ifstream(ckpt).good()) {
+    agent_->load(ckpt);
+    ROS_INFO_STREAM("learner: resumed from "
+                    << ckpt << " at " << agent_->updates()
+                    << " updates (pre-trained: " << (agent_->pretrained() ? "yes" : "no") << ")");
+  }
+  policy_pub_ = nh_.advertise<coder::PolicyWeights>("learner/policy", 1, /*latch=*/true);
+  stats_pub_ = nh_.advertise<coder::TrainingStats>("learner/stats", 10);
+}
+
+LearnerServer::~LearnerServer() {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stopping_ = true;
+  }
+  queue_cv_.notify_all();
+  if (prefetcher_.joinable()) {
+    prefetcher_.join();
+  }
+}
+
+void LearnerServer::prefetchLoop() {
+  std::mt19937_64 rng(static_cast<std::uint64_t>(config_.seed) + 99);
+  while (ros::ok()) {
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      queue_cv_.wait(lock, [this] { return stopping_ || queue_.size() < 2; });
+      if (stopping_) {
+        return;
+      }
+    }
+    try {
+      core::Batch b = store_.sample(static_cast<std::size_t>(config_.sac.batch_size), -1.0, &rng);
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      queue_.push_back(std::move(b));
+    } catch (const Error& e) {
+      ROS_WARN_STREAM_THROTTLE(10.0, "learner: sampling failed, retrying: " << e.what());
+      ros::WallDuration(0.5).sleep();
+    }
+    queue_cv_.notify_all();
+  }
+}
+
+core::Batch LearnerServer::nextBatch() {
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  queue_cv_.wait(lock, [this] { return stopping_ || !queue_.empty() || !ros::ok(); });
+  if (queue_.empty()) {
+    throw Error("learner stopping");
+  }
+  core::Batch b = std::move(queue_.front());
+  queue_.pop_front();
+  queue_cv_.notify_all();
+  return b;
+}
+
+void LearnerServer::publishPolicy() {
+  coder::PolicyWeights msg;
+  msg.header.stamp = ros::Time::now();
+  msg.version = ++version_;
+  msg.updates = static_cast<std::uint64_t>(agent_->updates());
+  msg.format = "coder-policy-1";
+  msg.data = agent_->exportPolicy(msg.version);
+  policy_pub_.publish(msg);
+}
+
+void LearnerServer::checkpoint() { agent_->save(run_dir_ + "/learner_checkpoint.pt"); }
+
+void LearnerServer::run() {
+  RosReplayStore::waitForServices(600.0);
+  ROS_INFO("learner: waiting for %d demonstration episodes in the replay buffer", demos_);
+  while (ros::ok() && store_.demoEpisodes() < static_cast<std::uint64_t>(demos_)) {
+    ros::WallDuration(1.0).sleep();
+  }
+  if (!ros::ok()) {
+    return;
+  }
+  std::mt19937_64 rng(static_cast<std::uint64_t>(config_.seed) + 7);
+  if (config_.pretrain.enabled && !agent_->pretrained() && demos_ > 0) {
+    const int total = config_.pretrain.iterations;
+    for (int i = 1; i <= total && ros::ok(); ++i) {
+      const core::Metrics m = agent_->pretrainStep(
+          store_.sampleDemoFrames(static_cast<std::size_t>(config_.pretrain.batch_size), &rng));
+      if (i % 100 == 0 || i == total) {
+        ROS_INFO("learner: pre-training %d/%d, contrastive loss %.3f, accuracy %.2f", i, total,
+                 m.at("contrastive_loss"), m.at("contrastive_accuracy"));
+        coder::TrainingStats s;
+        s.header.stamp = ros::Time::now();
+        s.phase = "pretraining";
+        s.contrastive_loss = metric(m, "contrastive_loss");
+        s.contrastive_accuracy = metric(m, "contrastive_accuracy");
+        stats_pub_.publish(s);
+      }
+    }
+    agent_->finishPretraining();
+    checkpoint();
+  }
+  publishPolicy();
+  prefetcher_ = std::thread([this] { prefetchLoop(); });
+  const std::uint64_t demo_steps = store_.demoTransitions();
+  core::Metrics latest;
+  ros::WallTime last_report = ros::WallTime::now();
+  std::int64_t updates_at_report = agent_->updates();
+  while (ros::ok()) {
+    // Updates earned so far: online steps stored times the update-to-data ratio.
+    const std::uint64_t online = store_.size() > demo_steps ? store_.size() - demo_steps : 0;
+    const auto due = static_cast<std::int64_t>(
+                         std::floor(static_cast<double>(online) * config_.sac.updates_per_step)) -
+                     agent_->updates();
+    if (due <= 0) {
+      ros::WallDuration(0.05).sleep();
+      continue;
+    }
+    for (std::int64_t u = 0; u < due && ros::ok(); ++u) {
+      for (const auto& kv : agent_->update(nextBatch())) {
+        latest[kv.first] = kv.second;
+      }
+      const std::int64_t n = agent_->updates();
+      if (n % publish_every_ == 0) {
+        publishPolicy();
+      }
+      if (n % checkpoint_every_ == 0) {
+        checkpoint();
+      }
+      if (n % 50 == 0) {
+        const ros::WallTime now = ros::WallTime::now();
+        coder::TrainingStats s;
+        s.header.stamp = ros::Time::now();
+        s.updates = static_cast<std::uint64_t>(n);
+        s.env_steps = online;
+        s.phase = "training";
+        s.critic_loss = metric(latest, "critic_loss");
+        s.actor_loss = metric(latest, "actor_loss");
+        s.alpha = metric(latest, "alpha");
+        s.entropy = metric(latest, "entropy");
+        s.mean_q = metric(latest, "mean_q");
+        s.contrastive_loss = NAN;
+        s.contrastive_accuracy = NAN;
+        s.updates_per_second =
+            static_cast<float>((n - updates_at_report) / (now - last_report).toSec());
+        stats_pub_.publish(s);
+        last_report = now;
+        updates_at_report = n;
+      }
+    }
+  }
+  checkpoint();
+}
+
+}  // namespace bridge
+}  // namespace coder

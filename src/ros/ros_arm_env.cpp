@@ -1,0 +1,119 @@
+#include "coder/ros/ros_arm_env.h"
+
+#include <coder/Expert.h>
+#include <coder/Reset.h>
+#include <coder/Step.h>
+
+#include <chrono>
+
+#include "coder/core/error.h"
+#include "coder/ros/conversions.h"
+
+namespace coder {
+namespace bridge {
+
+RosArmEnv::RosArmEnv(ros::NodeHandle nh, std::string task, int episode_length, int image_size,
+                     double image_timeout)
+    : nh_(nh),
+      task_(std::move(task)),
+      episode_length_(episode_length),
+      image_size_(image_size),
+      image_timeout_(image_timeout) {
+  shoulder_sub_ = nh_.subscribe<sensor_msgs::Image>(
+      "camera_shoulder/image_raw", 2,
+      [this](const sensor_msgs::Image::ConstPtr& m) { onImage(0, m); });
+  gripper_sub_ = nh_.subscribe<sensor_msgs::Image>(
+      "camera_gripper/image_raw", 2,
+      [this](const sensor_msgs::Image::ConstPtr& m) { onImage(1, m); });
+  obs_.assign(static_cast<std::size_t>(6) * image_size_ * image_size_, 0);
+}
+
+void RosArmEnv::onImage(int camera, const sensor_msgs::Image::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    latest_[camera] = msg;
+  }
+  images_changed_.notify_all();
+}
+
+void RosArmEnv::waitForImages(const ros::Time& after) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto fresh = [&] {
+    return latest_[0] && latest_[1] && latest_[0]->header.stamp >= after &&
+           latest_[1]->header.stamp >= after;
+  };
+  if (!images_changed_.wait_for(lock, std::chrono::duration<double>(image_timeout_), fresh)) {
+    throw Error("no camera images stamped after the step within " + std::to_string(image_timeout_) +
+                " s on camera_shoulder/image_raw and camera_gripper/image_raw");
+  }
+  const std::size_t plane = static_cast<std::size_t>(image_size_) * image_size_;
+  for (int cam = 0; cam < 2; ++cam) {
+    const sensor_msgs::Image& img = *latest_[cam];
+    if (img.encoding != "rgb8" || img.width != static_cast<std::uint32_t>(image_size_) ||
+        img.height != static_cast<std::uint32_t>(image_size_) || img.data.size() < 3 * plane) {
+      throw InvalidInput("camera image: expected rgb8 " + std::to_string(image_size_) + "x" +
+                         std::to_string(image_size_) + ", got " + img.encoding + " " +
+                         std::to_string(img.width) + "x" + std::to_string(img.height));
+    }
+    for (std::size_t i = 0; i < plane; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        obs_[(3 * cam + c) * plane + i] =
+            img.data[img.step * (i / image_size_) + 3 * (i % image_size_) + c];
+      }
+    }
+  }
+}
+
+void RosArmEnv::reset(std::uint64_t seed) {
+  // Images published before our subscriptions connect are lost: wait for them.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(image_timeout_);
+  while (shoulder_sub_.getNumPublishers() == 0 || gripper_sub_.getNumPublishers() == 0) {
+    if (!ros::ok() || ros::WallTime::now() > deadline) {
+      throw Error("no publisher on camera_shoulder/image_raw and camera_gripper/image_raw");
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+  coder::Reset srv;
+  srv.request.task = task_;
+  srv.request.seed = static_cast<std::int64_t>(seed);
+  if (!ros::service::call("xarm/reset", srv)) {
+    throw Error("xarm/reset is not available");
+  }
+  if (!srv.response.ok) {
+    throw Error("xarm/reset refused: " + srv.response.message);
+  }
+  steps_ = 0;
+  waitForImages(srv.response.state.header.stamp);
+}
+
+core::StepResult RosArmEnv::step(const core::Action& action) {
+  action.validate();
+  coder::Step srv;
+  srv.request.action = toMsg(action);
+  if (!ros::service::call("xarm/step", srv)) {
+    throw Error("xarm/step is not available");
+  }
+  if (!srv.response.ok) {
+    throw Error("xarm/step refused: " + srv.response.message);
+  }
+  ++steps_;
+  waitForImages(srv.response.state.header.stamp);
+  core::StepResult r;
+  r.reward = srv.response.reward;
+  r.success = srv.response.success;
+  r.done = steps_ >= episode_length_;
+  return r;
+}
+
+bool RosArmEnv::hasExpert() const { return ros::service::exists("xarm/expert", false); }
+
+core::Action RosArmEnv::expertAction() {
+  coder::Expert srv;
+  if (!ros::service::call("xarm/expert", srv) || !srv.response.ok) {
+    throw Error("xarm/expert is not available: demonstrations need the simulator or teleop");
+  }
+  return fromMsg(srv.response.action);
+}
+
+}  // namespace bridge
+}  // namespace coder
