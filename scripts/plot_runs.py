@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""Learning curves from coder_experiment run directories.
+
+Usage: scripts/plot_runs.py OUT.png RUN_DIR [RUN_DIR ...]
+
+Top: success rate of the deterministic evaluations against training episodes.
+Bottom: success of each training episode (moving average over 5 episodes).
+"""
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    out, runs = sys.argv[1], sys.argv[2:]
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for run in runs:
+        label = os.path.basename(run.rstrip("/"))
+        evals = read(os.path.join(run, "evals.csv"))
+        top.plot([int(e["after_episode"]) for e in evals], [float(e["rate"]) for e in evals],
+                 marker="o", label=label)
+        train = [e for e in read(os.path.join(run, "episodes.csv")) if e["kind"] == "train"]
+        xs = [int(e["index"]) for e in train]
+        ys = [int(e["success"]) for e in train]
+        smooth = [sum(ys[max(0, i - 4):i + 1]) / len(ys[max(0, i - 4):i + 1]) for i in range(len(ys))]
+        bottom.plot(xs, smooth, label=label)
+    top.set_ylabel("evaluation success rate")
+    top.set_ylim(-0.05, 1.05)
+    top.grid(alpha=0.3)
+    top.legend(fontsize=7)
+    bottom.set_ylabel("training success (avg of 5)")
+    bottom.set_xlabel("training episode")
+    bottom.set_ylim(-0.05, 1.05)
+    bottom.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
