@@ -206,6 +206,27 @@ struct SacAgent::Impl {
   }
 
   torch::Tensor alpha() const { return log_alpha.exp(); }
+
+  // Everything a checkpoint holds, by archive key (save and load agree on it).
+  std::vector<std::pair<std::string, torch::nn::Module*>> namedModules() {
+    return {{"trunk", trunk.get()},
+            {"critic_proj", critic_proj.get()},
+            {"q1", q1.get()},
+            {"q2", q2.get()},
+            {"actor", actor.get()},
+            {"target_trunk", target_trunk.get()},
+            {"target_proj", target_proj.get()},
+            {"target_q1", target_q1.get()},
+            {"target_q2", target_q2.get()}};
+  }
+  // pretrain_opt is null once pre-training is over.
+  std::vector<std::pair<std::string, torch::optim::Adam*>> namedOptimisers() {
+    return {{"critic_opt", critic_opt.get()},
+            {"actor_opt", actor_opt.get()},
+            {"alpha_opt", alpha_opt.get()},
+            {"bc_opt", bc_opt.get()},
+            {"pretrain_opt", pretrain_opt.get()}};
+  }
 };
 
 SacAgent::SacAgent(const core::CoderConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -398,27 +419,13 @@ void SacAgent::save(const std::string& path) const {
   torch::serialize::OutputArchive archive;
   archive.write("format", c10::IValue(std::string(kCheckpointFormat)));
   writeShape(&archive, m.cfg);
-  const std::vector<std::pair<std::string, torch::nn::Module*>> modules = {
-      {"trunk", m.trunk.get()},
-      {"critic_proj", m.critic_proj.get()},
-      {"q1", m.q1.get()},
-      {"q2", m.q2.get()},
-      {"actor", m.actor.get()},
-      {"target_trunk", m.target_trunk.get()},
-      {"target_proj", m.target_proj.get()},
-      {"target_q1", m.target_q1.get()},
-      {"target_q2", m.target_q2.get()}};
+  const auto modules = m.namedModules();
   for (const auto& entry : modules) {
     torch::serialize::OutputArchive sub;
     entry.second->save(sub);
     archive.write(entry.first, sub);
   }
-  const std::vector<std::pair<std::string, torch::optim::Adam*>> optimisers = {
-      {"critic_opt", m.critic_opt.get()},
-      {"actor_opt", m.actor_opt.get()},
-      {"alpha_opt", m.alpha_opt.get()},
-      {"bc_opt", m.bc_opt.get()},
-      {"pretrain_opt", m.pretrain_opt.get()}};
+  const auto optimisers = m.namedOptimisers();
   for (const auto& entry : optimisers) {
     if (entry.second != nullptr) {
       torch::serialize::OutputArchive sub;
@@ -443,16 +450,7 @@ void SacAgent::load(const std::string& path) {
   torch::serialize::InputArchive archive = openArchive(path, kCheckpointFormat);
   checkShape(&archive, m.cfg, path);
   try {
-    const std::vector<std::pair<std::string, torch::nn::Module*>> modules = {
-        {"trunk", m.trunk.get()},
-        {"critic_proj", m.critic_proj.get()},
-        {"q1", m.q1.get()},
-        {"q2", m.q2.get()},
-        {"actor", m.actor.get()},
-        {"target_trunk", m.target_trunk.get()},
-        {"target_proj", m.target_proj.get()},
-        {"target_q1", m.target_q1.get()},
-        {"target_q2", m.target_q2.get()}};
+    const auto modules = m.namedModules();
     for (const auto& entry : modules) {
       torch::serialize::InputArchive sub;
       archive.read(entry.first, sub);
@@ -478,12 +476,7 @@ void SacAgent::load(const std::string& path) {
       m.contrastive_w = torch::Tensor();
     }
     m.makeOptimisers();
-    const std::vector<std::pair<std::string, torch::optim::Adam*>> optimisers = {
-        {"critic_opt", m.critic_opt.get()},
-        {"actor_opt", m.actor_opt.get()},
-        {"alpha_opt", m.alpha_opt.get()},
-        {"bc_opt", m.bc_opt.get()},
-        {"pretrain_opt", m.pretrain_opt.get()}};
+    const auto optimisers = m.namedOptimisers();
     for (const auto& entry : optimisers) {
       if (entry.second != nullptr) {
         torch::serialize::InputArchive sub;
