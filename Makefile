@@ -1,5 +1,6 @@
-# coder: one command each to install, build, test and (once the nodes exist) train.
+# coder: one command each to install, build, test and train.
 #   make test    install dependencies if needed, build, run every test
+#   make train   install if needed, build, train in the simulator (TASK=pickup)
 #   make build   install dependencies if needed, build the package
 #   make lint    clang-format check + clang-tidy naming checks
 #   make format  reformat the sources in place
@@ -50,7 +51,7 @@ format:
 	@scripts/lint.sh --fix
 
 clean:
-	rm -rf $(WS)/build $(WS)/devel $(WS)/logs
+	rm -rf $(WS)/build $(WS)/devel $(WS)/logs $(WS)/install
 
 # Learner throughput: coder's LibTorch agent and the plain PyTorch version of
 # the same architecture, side by side; ends with `ratio: X` (SAC updates/s).
