@@ -196,6 +196,11 @@ if(CATKIN_ENABLE_TESTING)
     test/rostest/test_xarm_sim_node.cpp)
   target_link_libraries(test_xarm_sim_node coder_ros)
 
+  add_rostest_gtest(test_train_graph test/rostest/train_graph.test
+    test/rostest/test_train_graph.cpp)
+  target_link_libraries(test_train_graph coder_ros)
+  add_dependencies(test_train_graph replay_buffer xarm_sim actor learner)
+
   # Source checks that run with every test command.
   add_test(NAME ros_free_sources
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_ros_free.sh ${PROJECT_SOURCE_DIR})
