@@ -10,7 +10,7 @@
   <arg name="run_dir" default="$(env HOME)/.ros/coder/$(arg task)"
        doc="replay log, checkpoints and logs of this run"/>
   <arg name="config" default="$(find coder)/config/coder.yaml" doc="algorithm hyperparameters"/>
-  <arg name="episodes" default="0" doc="training episodes of the actor; 0 runs until stopped"/>
+  <arg name="episodes" default="-1" doc="training episodes of the actor; -1 runs until stopped"/>
 
   <group if="$(arg sim)">
     <include file="$(find coder)/launch/sim.launch">

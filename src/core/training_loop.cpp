@@ -25,11 +25,12 @@ void LoopOptions::validate() const {
   if (method != "coder" && method != "rad" && method != "bc") {
     throw InvalidInput("method '" + method + "' is not one of: coder, rad, bc");
   }
-  if (demo_episodes < 0 || episodes < 0 || eval_every < 0 || eval_episodes < 0 ||
+  if (demo_episodes < 0 || episodes < (learn ? 0 : -1) || eval_every < 0 || eval_episodes < 0 ||
       final_eval_episodes < 0 || max_episode_steps < 1) {
     throw InvalidInput(
-        "loop options: demo_episodes, episodes, eval_every, eval_episodes and "
-        "final_eval_episodes must be >= 0 and max_episode_steps >= 1");
+        "loop options: demo_episodes, episodes (or -1 for an acting-only loop that runs until "
+        "stopped), eval_every, eval_episodes and final_eval_episodes must be >= 0 and "
+        "max_episode_steps >= 1");
   }
   if (method == "bc" && demo_episodes < 1) {
     throw InvalidInput("method bc needs demo_episodes >= 1");
@@ -126,8 +127,10 @@ void TrainingLoop::run(LoopState* state) {
     }
     trainOnline(state);
   }
-  evaluate(options_.final_eval_episodes, kFinalSeeds + options_.seed * kSeedStride, state->episode,
-           true);
+  if (options_.final_eval_episodes > 0) {
+    evaluate(options_.final_eval_episodes, kFinalSeeds + options_.seed * kSeedStride,
+             state->episode, true);
+  }
   state->finished = true;
   observer_->onCheckpoint(*state);
 }
@@ -194,8 +197,8 @@ void TrainingLoop::trainOnline(LoopState* state) {
   schedule.setCredit(state->update_credit);
   std::uniform_real_distribution<float> uniform(-1.0F, 1.0F);
   Metrics latest;
-  // An acting-only loop with episodes 0 runs until its Env stops it.
-  const bool forever = !options_.learn && options_.episodes == 0;
+  // An acting-only loop with episodes -1 runs until its Env stops it.
+  const bool forever = !options_.learn && options_.episodes < 0;
   while (forever || state->episode < options_.episodes) {
     const std::uint32_t id = state->next_episode_id++;
     const EpisodeOutcome outcome = runner_.run(

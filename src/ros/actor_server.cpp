@@ -84,7 +84,7 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   options_.learn = false;
   options_.pretrain = false;
   private_nh.param("demos", options_.demo_episodes, 10);
-  private_nh.param("episodes", options_.episodes, 0);
+  private_nh.param("episodes", options_.episodes, -1);
   private_nh.param("eval_every", options_.eval_every, 10);
   private_nh.param("eval_episodes", options_.eval_episodes, 10);
   private_nh.param("final_eval_episodes", options_.final_eval_episodes, 30);

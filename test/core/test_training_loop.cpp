@@ -241,6 +241,24 @@ TEST(TrainingLoop, ResumesWithoutRepeatingFinishedPhases) {
   EXPECT_EQ(recorder.episodes["train"], 1);
 }
 
+TEST(TrainingLoop, ActingOnlyLoopCollectsDemosAndNeverLearns) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopOptions o = options("coder");
+  o.learn = false;
+  o.episodes = 0;  // demonstrations only
+  o.final_eval_episodes = 0;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
+  LoopState state;
+  loop.run(&state);
+  EXPECT_EQ(store.demoEpisodes(), 2U);
+  EXPECT_EQ(store.size(), 6U);
+  EXPECT_EQ(agent.pretrain_steps, 0);
+  EXPECT_EQ(agent.updates(), 0);
+}
+
 TEST(TrainingLoop, EvaluationSeedsAreFixedAndDistinctFromTraining) {
   FakeEnv env;
   FakeAgent agent;
@@ -266,6 +284,11 @@ TEST(TrainingLoop, RejectsBadOptions) {
   o = options("bc");
   o.demo_episodes = 0;
   EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+  o = options("coder");
+  o.episodes = -1;  // only an acting-only loop may run until stopped
+  EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+  o.learn = false;
+  EXPECT_NO_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder));
 }
 
 TEST(LoopState, RoundTripsAndRejectsGarbage) {

@@ -21,9 +21,10 @@ struct LoopOptions {
   std::string method = "coder";  ///< coder (demos + pre-training + SAC), rad (SAC only), bc
   int demo_episodes = 10;        ///< demonstrations collected before training (coder, bc)
   bool pretrain = true;          ///< contrastive pre-training (coder only)
-  int episodes = 80;       ///< online training episodes (coder, rad); with learn false, 0 = forever
-  int eval_every = 10;     ///< [training episodes] between evaluations; 0 = never
-  int eval_episodes = 10;  ///< deterministic episodes per evaluation
+  int episodes =
+      80;  ///< online training episodes (coder, rad); with learn false, -1 = until stopped
+  int eval_every = 10;           ///< [training episodes] between evaluations; 0 = never
+  int eval_episodes = 10;        ///< deterministic episodes per evaluation
   int final_eval_episodes = 30;  ///< deterministic episodes at the end
   int max_episode_steps = 1000;  ///< safety cap; the Env's own time limit normally ends episodes
   std::uint64_t seed = 0;        ///< episodes and sampling derive from it
