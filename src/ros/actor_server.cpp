@@ -2,6 +2,7 @@
 
 #include <coder/EpisodeResult.h>
 
+#include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
 
 namespace coder {
@@ -94,6 +95,18 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh.param("episode_length", episode_length_, 50);
   private_nh.param("image_size", image_size_, 100);
   private_nh.param("image_timeout", image_timeout_, 10.0);
+  private_nh.param<std::string>("policy_file", policy_file_, "");
+  if (!policy_file_.empty()) {
+    // Evaluation only: the saved policy, no demonstrations, no training episodes.
+    const auto policy = learning::Policy::fromFile(policy_file_);
+    const std::string bytes = core::AtomicFile::read(policy_file_);
+    agent_.setPolicy(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), policy.version());
+    options_.demo_episodes = 0;
+    options_.episodes = 0;
+    ROS_INFO_STREAM("actor: evaluating " << policy_file_ << " (version " << policy.version()
+                                         << ") over " << options_.final_eval_episodes
+                                         << " episodes");
+  }
   options_.validate();
   episode_pub_ = nh_.advertise<coder::EpisodeResult>("actor/episode", 10);
   policy_sub_ = nh_.subscribe("learner/policy", 1, &ActorServer::onPolicy, this);
@@ -110,7 +123,10 @@ void ActorServer::onPolicy(const coder::PolicyWeights::ConstPtr& msg) {
 }
 
 void ActorServer::run() {
-  RosReplayStore::waitForServices(600.0);
+  const bool evaluating = !policy_file_.empty();
+  if (!evaluating) {
+    RosReplayStore::waitForServices(600.0);
+  }
   waitForNamedServices({"xarm/reset", "xarm/step"}, 600.0);
   RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
   RosReplayStore store;
@@ -118,7 +134,7 @@ void ActorServer::run() {
   core::CoderConfig config;
   core::TrainingLoop loop(&env, &agent_, &store, config, options_, &reporter);
   core::LoopState state;
-  state.demos_collected = static_cast<int>(store.demoEpisodes());
+  state.demos_collected = evaluating ? 0 : static_cast<int>(store.demoEpisodes());
   ROS_INFO_STREAM("actor: task " << task_ << ", " << state.demos_collected << "/"
                                  << options_.demo_episodes
                                  << " demonstrations in the replay buffer");

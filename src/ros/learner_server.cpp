@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
 
 namespace coder {
@@ -101,6 +102,8 @@ void LearnerServer::publishPolicy() {
   msg.format = "coder-policy-1";
   msg.data = agent_->exportPolicy(msg.version);
   policy_pub_.publish(msg);
+  // The newest policy on disk too, for eval.launch.
+  core::AtomicFile::write(run_dir_ + "/policy.pt", std::string(msg.data.begin(), msg.data.end()));
 }
 
 void LearnerServer::checkpoint() { agent_->save(run_dir_ + "/learner_checkpoint.pt"); }

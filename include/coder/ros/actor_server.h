@@ -59,6 +59,7 @@ class ActorServer {
 
   ros::NodeHandle nh_;
   std::string task_;
+  std::string policy_file_;  // evaluation of a saved policy instead of training
   core::LoopOptions options_;
   int episode_length_ = 50;
   int image_size_ = 100;

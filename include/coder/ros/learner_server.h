@@ -21,9 +21,9 @@ namespace bridge {
 /// pre-trains the encoder on them, then runs SAC updates at the configured
 /// update-to-data ratio against the online steps the actors stored, with
 /// batches prefetched by a second thread. Publishes the policy (latched,
-/// versioned) on learner/policy, metrics on learner/stats, and checkpoints to
-/// ~run_dir; on restart it resumes from the checkpoint without repeating
-/// pre-training.
+/// versioned) on learner/policy and as ~run_dir/policy.pt, metrics on
+/// learner/stats, and checkpoints to ~run_dir; on restart it resumes from the checkpoint without
+/// repeating pre-training.
 class LearnerServer {
  public:
   LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh);
