@@ -283,11 +283,9 @@ ReplayCounts ReplayBuffer::counts() const {
 std::uint64_t ReplayBuffer::distinctFrames() const {
   std::shared_lock<std::shared_mutex> lock(mutex_);
   std::unordered_set<const void*> frames;
-  for (const auto* partition : {&demos_}) {
-    for (const auto& e : *partition) {
-      frames.insert(e.obs.get());
-      frames.insert(e.next_obs.get());
-    }
+  for (const auto& e : demos_) {
+    frames.insert(e.obs.get());
+    frames.insert(e.next_obs.get());
   }
   for (const auto& e : online_) {
     frames.insert(e.obs.get());

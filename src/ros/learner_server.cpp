@@ -145,7 +145,9 @@ void LearnerServer::run() {
   std::int64_t updates_at_report = agent_->updates();
   while (ros::ok()) {
     // Updates earned so far: online steps stored times the update-to-data ratio.
-    const std::uint64_t online = store_.size() > demo_steps ? store_.size() - demo_steps : 0;
+    // One replay/stats call per pass: the size is asked of the node.
+    const std::uint64_t stored = store_.size();
+    const std::uint64_t online = stored > demo_steps ? stored - demo_steps : 0;
     const auto due = static_cast<std::int64_t>(
                          std::floor(static_cast<double>(online) * config_.sac.updates_per_step)) -
                      agent_->updates();

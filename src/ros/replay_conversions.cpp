@@ -32,7 +32,7 @@ core::Transition fromMsg(const coder::Transition& m) {
   t.channels = m.channels;
   t.obs = m.obs;
   t.next_obs = m.next_obs;
-  t.action = {m.action.dx, m.action.dy, m.action.dz, m.action.gripper};
+  t.action = fromMsg(m.action);
   t.reward = m.reward;
   t.done = m.done;
   t.terminal = m.terminal;
