@@ -45,6 +45,8 @@ catkin_package(CATKIN_DEPENDS message_runtime ${CODER_ROS_DEPS})
 # the ros_free_sources test rejects it everywhere.
 set(CODER_INCLUDE ${PROJECT_SOURCE_DIR}/include)
 
+find_package(Threads REQUIRED)
+
 add_library(coder_core
   src/core/action.cpp
   src/core/atomic_file.cpp
@@ -86,8 +88,18 @@ target_link_libraries(coder_sim PUBLIC coder_core mujoco::mujoco
   PRIVATE ${urdfdom_LIBRARIES} OpenGL::EGL OpenGL::OpenGL)
 
 add_library(coder_xarm
-  src/xarm/frame_codec.cpp)
-target_link_libraries(coder_xarm PUBLIC coder_core)
+  src/xarm/arm_driver.cpp
+  src/xarm/client.cpp
+  src/xarm/commands.cpp
+  src/xarm/controller_error.cpp
+  src/xarm/driver_config.cpp
+  src/xarm/fake_controller.cpp
+  src/xarm/frame_codec.cpp
+  src/xarm/gripper_modbus.cpp
+  src/xarm/realtime_report.cpp
+  src/xarm/report_stream.cpp
+  src/xarm/socket.cpp)
+target_link_libraries(coder_xarm PUBLIC coder_core Threads::Threads)
 
 add_library(coder_teleop
   src/teleop/joystick_state.cpp)
@@ -171,7 +183,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(test_sim coder_sim ${urdfdom_LIBRARIES} Eigen3::Eigen)
 
-  coder_gtest(test_xarm test/xarm/test_frame_codec.cpp)
+  coder_gtest(test_xarm test/xarm/test_frame_codec.cpp test/xarm/test_commands.cpp
+    test/xarm/test_arm_driver.cpp)
   target_link_libraries(test_xarm coder_xarm)
 
   coder_gtest(test_teleop test/teleop/test_joystick_state.cpp)
