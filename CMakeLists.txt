@@ -135,7 +135,8 @@ add_library(coder_ros
   src/ros/replay_server.cpp
   src/ros/ros_arm_env.cpp
   src/ros/ros_replay_store.cpp
-  src/ros/sim_arm_server.cpp)
+  src/ros/sim_arm_server.cpp
+  src/ros/xarm_driver_server.cpp)
 target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(coder_ros PUBLIC
   coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop ${catkin_LIBRARIES})
@@ -147,6 +148,8 @@ add_executable(replay_buffer src/nodes/replay_buffer_node.cpp)
 target_link_libraries(replay_buffer coder_ros)
 add_executable(xarm_sim src/nodes/xarm_sim_node.cpp)
 target_link_libraries(xarm_sim coder_ros)
+add_executable(xarm_driver src/nodes/xarm_driver_node.cpp)
+target_link_libraries(xarm_driver coder_ros)
 add_executable(actor src/nodes/actor_node.cpp)
 target_link_libraries(actor coder_ros)
 add_executable(learner src/nodes/learner_node.cpp)
@@ -208,6 +211,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_xarm_sim_node test/rostest/xarm_sim.test
     test/rostest/test_xarm_sim_node.cpp)
   target_link_libraries(test_xarm_sim_node coder_ros)
+  add_rostest_gtest(test_xarm_driver_node test/rostest/xarm_driver.test
+    test/rostest/test_xarm_driver_node.cpp)
+  target_link_libraries(test_xarm_driver_node coder_ros)
+  add_dependencies(test_xarm_driver_node xarm_driver)
 
   add_rostest_gtest(test_train_graph test/rostest/train_graph.test
     test/rostest/test_train_graph.cpp)
@@ -233,7 +240,7 @@ endif()
 # (make train sources catkin_ws/install/setup.bash).
 install(TARGETS coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop coder_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS replay_buffer xarm_sim actor learner coder_demo_bag coder_experiment
+install(TARGETS replay_buffer xarm_sim xarm_driver actor learner coder_demo_bag coder_experiment
   coder_policy_act coder_sim_view
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
