@@ -69,3 +69,17 @@ bench-sim: build
 .PHONY: bench-replay
 bench-replay: build
 	@$(WS)/devel/lib/coder/coder_bench_replay
+
+# Fuzzes the xArm decoders (command frames, real-time reports, gripper
+# Modbus) with libFuzzer + AddressSanitizer for FUZZ_SECONDS (needs clang);
+# the corpus grows in .cache/fuzz_corpus, crashes land in .cache/fuzz_crashes.
+FUZZ_SECONDS ?= 60
+XARM_DECODERS := src/xarm/frame_codec.cpp src/xarm/commands.cpp src/xarm/realtime_report.cpp \
+	src/xarm/gripper_modbus.cpp
+.PHONY: fuzz
+fuzz:
+	@mkdir -p .cache/fuzz_corpus .cache/fuzz_crashes
+	clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
+		-Iinclude test/fuzz/fuzz_xarm_decoders.cpp $(XARM_DECODERS) -o .cache/fuzz_xarm_decoders
+	.cache/fuzz_xarm_decoders -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+		-artifact_prefix=.cache/fuzz_crashes/ .cache/fuzz_corpus
