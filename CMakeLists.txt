@@ -101,6 +101,12 @@ add_library(coder_xarm
   src/xarm/socket.cpp)
 target_link_libraries(coder_xarm PUBLIC coder_core Threads::Threads)
 
+add_library(coder_camera
+  src/camera/camera_config.cpp
+  src/camera/frame_source.cpp)
+target_include_directories(coder_camera SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(coder_camera PUBLIC coder_core PRIVATE ${OpenCV_LIBS})
+
 add_library(coder_teleop
   src/teleop/joystick_state.cpp)
 target_link_libraries(coder_teleop PUBLIC coder_core)
@@ -136,10 +142,11 @@ add_library(coder_ros
   src/ros/ros_arm_env.cpp
   src/ros/ros_replay_store.cpp
   src/ros/sim_arm_server.cpp
-  src/ros/xarm_driver_server.cpp)
+  src/ros/xarm_driver_server.cpp
+  src/ros/camera_server.cpp)
 target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(coder_ros PUBLIC
-  coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop ${catkin_LIBRARIES})
+  coder_core coder_learning coder_replay coder_sim coder_xarm coder_camera coder_teleop ${catkin_LIBRARIES})
 add_dependencies(coder_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---------------------------------------------------------------------------
@@ -148,6 +155,8 @@ add_executable(replay_buffer src/nodes/replay_buffer_node.cpp)
 target_link_libraries(replay_buffer coder_ros)
 add_executable(xarm_sim src/nodes/xarm_sim_node.cpp)
 target_link_libraries(xarm_sim coder_ros)
+add_executable(camera src/nodes/camera_node.cpp)
+target_link_libraries(camera coder_ros)
 add_executable(xarm_driver src/nodes/xarm_driver_node.cpp)
 target_link_libraries(xarm_driver coder_ros)
 add_executable(actor src/nodes/actor_node.cpp)
@@ -190,6 +199,10 @@ if(CATKIN_ENABLE_TESTING)
     test/xarm/test_arm_driver.cpp)
   target_link_libraries(test_xarm coder_xarm)
 
+  coder_gtest(test_camera test/camera/test_frame_source.cpp)
+  target_include_directories(test_camera SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(test_camera coder_camera ${OpenCV_LIBS})
+
   coder_gtest(test_teleop test/teleop/test_joystick_state.cpp)
   target_link_libraries(test_teleop coder_teleop)
 
@@ -211,6 +224,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_xarm_sim_node test/rostest/xarm_sim.test
     test/rostest/test_xarm_sim_node.cpp)
   target_link_libraries(test_xarm_sim_node coder_ros)
+  add_rostest_gtest(test_camera_node test/rostest/camera.test test/rostest/test_camera_node.cpp)
+  target_include_directories(test_camera_node SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(test_camera_node coder_ros ${OpenCV_LIBS})
+  add_dependencies(test_camera_node camera)
   add_rostest_gtest(test_xarm_driver_node test/rostest/xarm_driver.test
     test/rostest/test_xarm_driver_node.cpp)
   target_link_libraries(test_xarm_driver_node coder_ros)
@@ -238,9 +255,9 @@ endif()
 # to the repository root: from the devel space that search never ends cleanly.
 # The install space has no such loop, so the launch files are used from there
 # (make train sources catkin_ws/install/setup.bash).
-install(TARGETS coder_core coder_learning coder_replay coder_sim coder_xarm coder_teleop coder_ros
+install(TARGETS coder_core coder_learning coder_replay coder_sim coder_xarm coder_camera coder_teleop coder_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS replay_buffer xarm_sim xarm_driver actor learner coder_demo_bag coder_experiment
+install(TARGETS replay_buffer xarm_sim xarm_driver camera actor learner coder_demo_bag coder_experiment
   coder_policy_act coder_sim_view
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -5,7 +5,7 @@ set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
 pattern='^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"](ros/|rosbag/|tf2|tf2_ros/|sensor_msgs/|std_msgs/|std_srvs/|geometry_msgs/|visualization_msgs/|cv_bridge/|image_transport/|coder/[A-Z][A-Za-z]*\.h)'
 status=0
-for part in core learning replay sim xarm teleop; do
+for part in core learning replay sim xarm camera teleop; do
   for dir in "$root/src/$part" "$root/include/coder/$part"; do
     [ -d "$dir" ] || continue
     if hits=$(grep -rnE "$pattern" "$dir"); then
@@ -15,5 +15,5 @@ for part in core learning replay sim xarm teleop; do
     fi
   done
 done
-[ $status -eq 0 ] && echo "ros_free_sources: core learning replay sim xarm teleop include no ROS headers"
+[ $status -eq 0 ] && echo "ros_free_sources: core learning replay sim xarm camera teleop include no ROS headers"
 exit $status

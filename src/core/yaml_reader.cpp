@@ -90,6 +90,16 @@ bool YamlReader::has(const std::string& key) const {
   return node_->IsMap() && (*node_)[key].IsDefined() && !(*node_)[key].IsNull();
 }
 
+std::vector<std::string> YamlReader::keys() const {
+  std::vector<std::string> out;
+  if (node_->IsMap()) {
+    for (const auto& kv : *node_) {
+      out.push_back(kv.first.as<std::string>());
+    }
+  }
+  return out;
+}
+
 bool YamlReader::lookup(const std::string& key, YAML::Node* out) const {
   state_->consumed.insert(fullKey(key));
   if (!has(key)) {

@@ -33,6 +33,9 @@ class YamlReader {
 
   bool has(const std::string& key) const;
 
+  /// Keys of this mapping in file order (empty when absent or not a mapping).
+  std::vector<std::string> keys() const;
+
   void read(const std::string& key, bool* value) const;
   void read(const std::string& key, std::string* value) const;
   void read(const std::string& key, int* value, int min, int max) const;
