@@ -108,7 +108,10 @@ target_include_directories(coder_camera SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(coder_camera PUBLIC coder_core PRIVATE ${OpenCV_LIBS})
 
 add_library(coder_teleop
-  src/teleop/joystick_state.cpp)
+  src/teleop/joystick_device.cpp
+  src/teleop/joystick_state.cpp
+  src/teleop/teleop.cpp
+  src/teleop/teleop_mapping.cpp)
 target_link_libraries(coder_teleop PUBLIC coder_core)
 
 # ---------------------------------------------------------------------------
@@ -203,8 +206,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_camera SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(test_camera coder_camera ${OpenCV_LIBS})
 
-  coder_gtest(test_teleop test/teleop/test_joystick_state.cpp)
+  coder_gtest(test_teleop test/teleop/test_joystick_state.cpp test/teleop/test_teleop.cpp)
   target_link_libraries(test_teleop coder_teleop)
+  target_compile_definitions(test_teleop PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   coder_gtest(test_ros_messages test/ros/test_messages.cpp test/ros/test_demo_bag.cpp)
   target_link_libraries(test_ros_messages coder_ros)
