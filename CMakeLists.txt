@@ -30,7 +30,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 add_message_files(FILES
   Action.msg ArmState.msg Transition.msg PackedBatch.msg ReplayStats.msg
-  PolicyWeights.msg TrainingStats.msg EpisodeResult.msg)
+  PolicyWeights.msg TrainingStats.msg EpisodeResult.msg TeleopCommand.msg)
 add_service_files(FILES
   Step.srv Reset.srv Stop.srv ClearError.srv Expert.srv Insert.srv Sample.srv Stats.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
@@ -146,7 +146,8 @@ add_library(coder_ros
   src/ros/ros_replay_store.cpp
   src/ros/sim_arm_server.cpp
   src/ros/xarm_driver_server.cpp
-  src/ros/camera_server.cpp)
+  src/ros/camera_server.cpp
+  src/ros/teleop_server.cpp)
 target_include_directories(coder_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
 target_link_libraries(coder_ros PUBLIC
   coder_core coder_learning coder_replay coder_sim coder_xarm coder_camera coder_teleop ${catkin_LIBRARIES})
@@ -158,6 +159,8 @@ add_executable(replay_buffer src/nodes/replay_buffer_node.cpp)
 target_link_libraries(replay_buffer coder_ros)
 add_executable(xarm_sim src/nodes/xarm_sim_node.cpp)
 target_link_libraries(xarm_sim coder_ros)
+add_executable(teleop src/nodes/teleop_node.cpp)
+target_link_libraries(teleop coder_ros)
 add_executable(camera src/nodes/camera_node.cpp)
 target_link_libraries(camera coder_ros)
 add_executable(xarm_driver src/nodes/xarm_driver_node.cpp)
@@ -232,6 +235,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_camera_node SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(test_camera_node coder_ros ${OpenCV_LIBS})
   add_dependencies(test_camera_node camera)
+  add_rostest_gtest(test_teleop_node test/rostest/teleop.test test/rostest/test_teleop_node.cpp)
+  target_link_libraries(test_teleop_node coder_ros)
+  add_dependencies(test_teleop_node teleop xarm_sim)
   add_rostest_gtest(test_xarm_driver_node test/rostest/xarm_driver.test
     test/rostest/test_xarm_driver_node.cpp)
   target_link_libraries(test_xarm_driver_node coder_ros)
@@ -261,7 +267,7 @@ endif()
 # (make train sources catkin_ws/install/setup.bash).
 install(TARGETS coder_core coder_learning coder_replay coder_sim coder_xarm coder_camera coder_teleop coder_ros
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS replay_buffer xarm_sim xarm_driver camera actor learner coder_demo_bag coder_experiment
+install(TARGETS replay_buffer xarm_sim xarm_driver camera teleop actor learner coder_demo_bag coder_experiment
   coder_policy_act coder_sim_view
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch config urdf rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,154 @@
+// The teleop node fed js_event records through a FIFO: it waits for a missing
+// device, then moves the simulated arm while the deadman is held, sends one
+// zero action at release and reports button presses on teleop/command.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <coder/ArmState.h>
+#include <coder/TeleopCommand.h>
+#include <sensor_msgs/Joy.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include "coder/teleop/joystick_state.h"
+
+namespace {
+
+const char* const kDevice = "/tmp/coder_rostest_js0";
+
+using coder::teleop::JoystickEvent;
+
+class Listener {
+ public:
+  explicit Listener(ros::NodeHandle& nh)
+      : state_(nh.subscribe("xarm/state", 10, &Listener::onState, this)),
+        command_(nh.subscribe("teleop/command", 100, &Listener::onCommand, this)),
+        joy_(nh.subscribe("joy", 100, &Listener::onJoy, this)) {}
+  coder::ArmState state() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return state_msg_;
+  }
+  std::vector<coder::TeleopCommand> commands() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return commands_;
+  }
+  ros::WallTime lastState() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return last_state_;
+  }
+  int joys() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return joys_;
+  }
+
+ private:
+  void onState(const coder::ArmState::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    state_msg_ = *m;
+    last_state_ = ros::WallTime::now();
+  }
+  void onCommand(const coder::TeleopCommand::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    commands_.push_back(*m);
+  }
+  void onJoy(const sensor_msgs::Joy::ConstPtr&) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++joys_;
+  }
+  std::mutex mutex_;
+  coder::ArmState state_msg_;
+  ros::WallTime last_state_;
+  std::vector<coder::TeleopCommand> commands_;
+  int joys_ = 0;
+  ros::Subscriber state_, command_, joy_;
+};
+
+bool waitFor(const std::function<bool()>& condition, double seconds) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::WallTime::now() < deadline) {
+    if (condition()) {
+      return true;
+    }
+    ros::WallDuration(0.01).sleep();
+  }
+  return condition();
+}
+
+void send(int fd, std::uint8_t type, std::uint8_t number, std::int16_t value) {
+  JoystickEvent e;
+  e.type = type;
+  e.number = number;
+  e.value = value;
+  std::array<std::uint8_t, JoystickEvent::kSize> bytes{};
+  e.encode(bytes.data());
+  ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+}
+
+TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
+  ros::NodeHandle nh;
+  Listener listen(nh);
+  ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(60)));
+  ASSERT_TRUE(waitFor([&] { return listen.state().header.stamp.toSec() > 0; }, 20.0));
+  // The node is up although its device does not exist yet; now it appears.
+  ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
+  const int fd = ::open(kDevice, O_WRONLY);  // blocks until the node opens it
+  ASSERT_GE(fd, 0);
+  const double x0 = listen.state().ee_position.x;
+
+  send(fd, JoystickEvent::kButton, 4, 1);     // LB deadman
+  send(fd, JoystickEvent::kAxis, 1, -32767);  // left stick forward: +x
+  ASSERT_TRUE(waitFor([&] { return listen.state().ee_position.x > x0 + 0.04; }, 20.0))
+      << "the arm did not move forward: x " << listen.state().ee_position.x << " from " << x0;
+  send(fd, JoystickEvent::kButton, 4, 0);  // release
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto c = listen.commands();
+        return !c.empty() && !c.back().deadman;
+      },
+      10.0));
+  const auto commands = listen.commands();
+  EXPECT_TRUE(commands.front().deadman);
+  EXPECT_NEAR(commands.front().action.dx, 1.0, 1e-3);
+  EXPECT_FLOAT_EQ(commands.back().action.dx, 0.0F);  // the one zero action at release
+  // With the deadman released no more steps come: the state falls quiet and
+  // the arm stays where it is.
+  ASSERT_TRUE(
+      waitFor([&] { return (ros::WallTime::now() - listen.lastState()).toSec() > 0.3; }, 10.0));
+  const double x1 = listen.state().ee_position.x;
+  waitFor([] { return false; }, 0.5);
+  EXPECT_NEAR(listen.state().ee_position.x, x1, 0.005);
+  const std::size_t released = listen.commands().size();
+  EXPECT_EQ(released, commands.size());  // nothing more without the deadman
+
+  send(fd, JoystickEvent::kButton, 1, 1);  // B: success
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto c = listen.commands();
+        return c.size() > released && c.back().success;
+      },
+      10.0));
+  EXPECT_GT(listen.joys(), 0);
+  ::close(fd);
+  std::remove(kDevice);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  std::remove(kDevice);
+  ros::init(argc, argv, "test_teleop_node");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  std::remove(kDevice);
+  return rc;
+}
