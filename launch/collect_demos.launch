@@ -1,14 +1,21 @@
 <launch>
   <!-- Demonstrations into a replay directory: in the simulator by the scripted
-       expert (the actor collects `demos` episodes and exits). Export them to a
+       expert, on the real arm (sim:=false robot_ip:=...) with the Xbox
+       controller (hold LB and steer; B marks success); the actor collects
+       `demos` episodes and exits. Export them to a
        bag afterwards with
          coder_demo_bag export <run_dir>/replay demos.bag
        and `rosbag play demos.bag` fills any running replay_buffer. -->
   <arg name="task" default="pickup" doc="reach, pickup, move, pull, switch or drawer"/>
   <arg name="demos" default="10" doc="demonstration episodes"/>
   <arg name="run_dir" default="$(env HOME)/.ros/coder/$(arg task)" doc="replay directory parent"/>
-  <include file="$(find coder)/launch/sim.launch">
+  <arg name="sim" default="true" doc="true: MuJoCo xArm; false: the real arm at robot_ip"/>
+  <arg name="robot_ip" default="" doc="controller address of the real xArm (sim:=false)"/>
+  <include if="$(arg sim)" file="$(find coder)/launch/sim.launch">
     <arg name="task" value="$(arg task)"/>
+  </include>
+  <include unless="$(arg sim)" file="$(find coder)/launch/real.launch">
+    <arg name="robot_ip" value="$(arg robot_ip)"/>
   </include>
   <node name="replay_buffer" pkg="coder" type="replay_buffer" output="screen">
     <param name="directory" value="$(arg run_dir)/replay"/>
@@ -18,5 +25,7 @@
     <param name="demos" value="$(arg demos)"/>
     <param name="episodes" value="0"/>
     <param name="final_eval_episodes" value="0"/>
+    <param name="reward_source" value="$(eval 'arm' if arg('sim') else 'teleop')"/>
+    <param name="demo_source" value="$(eval 'expert' if arg('sim') else 'teleop')"/>
   </node>
 </launch>

@@ -18,9 +18,9 @@
     </include>
   </group>
   <group unless="$(arg sim)">
-    <!-- The real-arm driver is not part of coder yet: refuse loudly. -->
-    <node name="xarm_driver_missing" pkg="rostopic" type="rostopic" required="true"
-          args="echo -n 1 /coder_real_arm_driver_is_not_implemented_yet" output="screen"/>
+    <include file="$(find coder)/launch/real.launch">
+      <arg name="robot_ip" value="$(arg robot_ip)"/>
+    </include>
   </group>
 
   <node name="replay_buffer" pkg="coder" type="replay_buffer" output="screen" required="true">
@@ -35,6 +35,9 @@
     <param name="task" value="$(arg task)"/>
     <param name="demos" value="$(arg demos)"/>
     <param name="episodes" value="$(arg episodes)"/>
+    <!-- Real arm: the operator marks success (B) and gives the demonstrations (LB + sticks). -->
+    <param name="reward_source" value="$(eval 'arm' if arg('sim') else 'teleop')"/>
+    <param name="demo_source" value="$(eval 'expert' if arg('sim') else 'teleop')"/>
   </node>
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find coder)/rviz/coder.rviz"/>
 </launch>

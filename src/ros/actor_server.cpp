@@ -96,6 +96,17 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh.param("image_size", image_size_, 100);
   private_nh.param("image_timeout", image_timeout_, 10.0);
   private_nh.param<std::string>("policy_file", policy_file_, "");
+  private_nh.param<std::string>("reward_source", reward_source_, "arm");
+  private_nh.param<std::string>("demo_source", demo_source_, "expert");
+  const auto require = [&](const char* name, const std::string& value, const std::string& a,
+                           const std::string& b) {
+    if (value != a && value != b) {
+      throw ConfigError("parameter " + private_nh.resolveName(name) + ": '" + value +
+                        "' is not one of " + a + ", " + b);
+    }
+  };
+  require("reward_source", reward_source_, "arm", "teleop");
+  require("demo_source", demo_source_, "expert", "teleop");
   if (!policy_file_.empty()) {
     // Evaluation only: the saved policy, no demonstrations, no training episodes.
     const auto policy = learning::Policy::fromFile(policy_file_);
@@ -129,6 +140,7 @@ void ActorServer::run() {
   }
   waitForNamedServices({"xarm/reset", "xarm/step"}, 600.0);
   RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
+  env.useTeleop(reward_source_ == "teleop", demo_source_ == "teleop");
   RosReplayStore store;
   EpisodeReporter reporter(&episode_pub_, task_, &agent_);
   core::CoderConfig config;

@@ -36,6 +36,28 @@ void RosArmEnv::onImage(int camera, const sensor_msgs::Image::ConstPtr& msg) {
   images_changed_.notify_all();
 }
 
+void RosArmEnv::useTeleop(bool reward, bool demos) {
+  teleop_reward_ = reward;
+  teleop_demos_ = demos;
+  if ((reward || demos) && !teleop_sub_) {
+    teleop_sub_ = nh_.subscribe("teleop/command", 20, &RosArmEnv::onTeleop, this);
+  }
+}
+
+void RosArmEnv::onTeleop(const coder::TeleopCommand::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (msg->success) {
+      success_pressed_ = true;
+    }
+    if (msg->deadman) {
+      teleop_ = msg;
+      ++teleop_count_;
+    }
+  }
+  images_changed_.notify_all();
+}
+
 void RosArmEnv::waitForImages(const ros::Time& after) {
   std::unique_lock<std::mutex> lock(mutex_);
   const auto fresh = [&] {
@@ -83,6 +105,11 @@ void RosArmEnv::reset(std::uint64_t seed) {
     throw Error("xarm/reset refused: " + srv.response.message);
   }
   steps_ = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    success_pressed_ = false;
+    teleop_used_ = teleop_count_;  // commands given before the episode do not count
+  }
   waitForImages(srv.response.state.header.stamp);
 }
 
@@ -101,13 +128,38 @@ core::StepResult RosArmEnv::step(const core::Action& action) {
   core::StepResult r;
   r.reward = srv.response.reward;
   r.success = srv.response.success;
+  if (teleop_reward_) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    r.success = success_pressed_;
+    r.reward = success_pressed_ ? 1.0F : 0.0F;
+  }
   r.done = steps_ >= episode_length_;
   return r;
 }
 
-bool RosArmEnv::hasExpert() const { return ros::service::exists("xarm/expert", false); }
+bool RosArmEnv::hasExpert() const {
+  return teleop_demos_ || ros::service::exists("xarm/expert", false);
+}
 
 core::Action RosArmEnv::expertAction() {
+  if (teleop_demos_) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ros::WallTime next_hint = ros::WallTime::now();
+    while (teleop_count_ == teleop_used_) {
+      if (!ros::ok()) {
+        throw Error("shutting down while waiting for the operator");
+      }
+      if (ros::WallTime::now() >= next_hint) {
+        ROS_INFO_STREAM("actor: demonstration step "
+                        << steps_ + 1 << "/" << episode_length_
+                        << ": waiting for the joystick (hold the deadman)");
+        next_hint = ros::WallTime::now() + ros::WallDuration(10.0);
+      }
+      images_changed_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+    teleop_used_ = teleop_count_;
+    return fromMsg(teleop_->action);
+  }
   coder::Expert srv;
   if (!ros::service::call("xarm/expert", srv) || !srv.response.ok) {
     throw Error("xarm/expert is not available: demonstrations need the simulator or teleop");

@@ -59,7 +59,9 @@ class ActorServer {
 
   ros::NodeHandle nh_;
   std::string task_;
-  std::string policy_file_;  // evaluation of a saved policy instead of training
+  std::string policy_file_;    // evaluation of a saved policy instead of training
+  std::string reward_source_;  // arm: the step response (simulator); teleop: the success press
+  std::string demo_source_;    // expert: xarm/expert (simulator); teleop: the joystick
   core::LoopOptions options_;
   int episode_length_ = 50;
   int image_size_ = 100;

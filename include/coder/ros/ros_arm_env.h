@@ -3,6 +3,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 
+#include <coder/TeleopCommand.h>
+
 #include <condition_variable>
 #include <mutex>
 #include <string>
@@ -30,12 +32,22 @@ class RosArmEnv : public core::Env {
   int channels() const override { return 6; }
   int height() const override { return image_size_; }
   int width() const override { return image_size_; }
-  /// True when the arm offers xarm/expert (the simulator's scripted expert).
+  /// True when the arm offers xarm/expert (the simulator's scripted expert)
+  /// or demonstrations come from the joystick (useTeleop).
   bool hasExpert() const override;
+  /// The scripted expert's action, or with teleop demonstrations the next
+  /// action the operator gives with the deadman held (waits for it).
   core::Action expertAction() override;
+
+  /// Real arm: `reward` takes the sparse reward from the operator's success
+  /// press on teleop/command (reward 1 on every step from the press to the
+  /// end of the episode) instead of the arm's step response; `demos` makes
+  /// the joystick the demonstrator.
+  void useTeleop(bool reward, bool demos);
 
  private:
   void onImage(int camera, const sensor_msgs::Image::ConstPtr& msg);
+  void onTeleop(const coder::TeleopCommand::ConstPtr& msg);
   void waitForImages(const ros::Time& after);
 
   ros::NodeHandle nh_;
@@ -48,7 +60,13 @@ class RosArmEnv : public core::Env {
   std::condition_variable images_changed_;
   sensor_msgs::Image::ConstPtr latest_[2];
   std::vector<std::uint8_t> obs_;
-  ros::Subscriber shoulder_sub_, gripper_sub_;
+  bool teleop_reward_ = false;
+  bool teleop_demos_ = false;
+  bool success_pressed_ = false;           // guarded by mutex_; cleared at reset
+  coder::TeleopCommand::ConstPtr teleop_;  // newest command with the deadman held
+  std::uint64_t teleop_count_ = 0;         // of such commands
+  std::uint64_t teleop_used_ = 0;
+  ros::Subscriber shoulder_sub_, gripper_sub_, teleop_sub_;
 };
 
 }  // namespace bridge
