@@ -281,7 +281,8 @@ int main(int argc, char** argv) {
     coder::core::LoopOptions options;
     options.method = args.method;
     options.demo_episodes = args.demos;
-    options.pretrain = args.pretrain && config.pretrain.enabled;
+    // Only CoDER pre-trains its encoder; BC and RAD never do.
+    options.pretrain = args.pretrain && config.pretrain.enabled && args.method == "coder";
     options.episodes = args.episodes;
     options.eval_every = args.eval_every;
     options.eval_episodes = args.eval_episodes;

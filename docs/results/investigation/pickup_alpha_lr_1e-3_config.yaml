@@ -1,0 +1,62 @@
+# CoDER algorithm: one set of hyperparameters for every task, as in the paper.
+# Loaded by coder::CoderConfig::load; unknown keys and out-of-range values are
+# rejected with the file and key named. Absent keys keep the built-in defaults,
+# which are the values below.
+
+device: cpu          # cpu | cuda (cuda needs a CUDA LibTorch and a GPU)
+seed: 0              # [0, 2^30]
+threads: 2           # intra-op threads of the learner [1, 256]
+
+observation:
+  image_size: 100    # [px] side of each square camera image [16, 1024]
+  crop_size: 84      # [px] random crop for updates, center crop for acting; <= image_size
+  cameras: 2         # RGB cameras stacked on channels: shoulder, gripper [1, 4]
+
+encoder:
+  conv_layers: 4     # 3x3 convolutions, stride 2 then 1 [1, 8]
+  filters: 32        # channels per convolution [1, 512]
+  feature_dim: 50    # Linear -> LayerNorm output [1, 4096]
+
+actor:
+  hidden_dim: 1024   # two hidden layers [1, 16384]
+  log_std_min: -10   # squashed log-std bounds [-20, 5], min < max
+  log_std_max: 2
+
+critic:
+  hidden_dim: 1024   # two hidden layers per Q head [1, 16384]
+
+sac:
+  batch_size: 128
+  discount: 0.99           # [0, 1]
+  init_temperature: 0.1    # initial alpha
+  actor_lr: 1.0e-3
+  actor_beta1: 0.9
+  critic_lr: 1.0e-3
+  critic_beta1: 0.9
+  alpha_lr: 1.0e-3
+  alpha_beta1: 0.5
+  critic_tau: 0.01         # Polyak rate of the critic targets [0, 1]
+  encoder_tau: 0.05        # Polyak rate of the target encoder [0, 1]
+  actor_update_every: 2    # [updates]
+  target_update_every: 2   # [updates]
+  updates_per_step: 1      # update-to-data ratio (10 on the real robot in the paper)
+  warmup_steps: 0          # [env steps] of random actions; demos give the signal
+
+pretrain:
+  enabled: true
+  iterations: 1600         # contrastive iterations on demo frames only
+  batch_size: 128          # [2, 65536]
+  lr: 1.0e-3
+  key_tau: 0.05            # EMA rate of the key encoder
+
+bc:
+  epochs: 200              # passes over the demos
+  batch_size: 128
+  lr: 1.0e-3
+
+replay:
+  capacity: 100000         # [transitions]; demos are never evicted
+  demo_fraction: 0.0       # [0, 1] demos per batch; 0 = uniform over everything
+
+augmentation:
+  random_crop: true        # off only for the no-augmentation ablation

@@ -1,0 +1,14 @@
+task: reach
+method: bc
+demos: 10
+pretrain: true
+augmentation: true
+seed: 0
+training_episodes: 0
+env_steps: 500
+updates: 0
+final_successes: 29
+final_episodes: 30
+first_success_episode: -1
+first_success_wall_time: -1
+wall_time: 178.5
