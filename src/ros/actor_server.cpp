@@ -1,6 +1,9 @@
 #include "coder/ros/actor_server.h"
 
 #include <coder/EpisodeResult.h>
+#include <visualization_msgs/Marker.h>
+
+#include <cstdio>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
@@ -45,8 +48,9 @@ namespace {
 // Publishes each episode and logs a line a person can read.
 class EpisodeReporter : public core::LoopObserver {
  public:
-  EpisodeReporter(ros::Publisher* pub, std::string task, PolicyAgent* agent)
-      : pub_(pub), task_(std::move(task)), agent_(agent) {}
+  EpisodeReporter(ros::Publisher* pub, ros::Publisher* marker_pub, std::string task,
+                  PolicyAgent* agent)
+      : pub_(pub), marker_pub_(marker_pub), task_(std::move(task)), agent_(agent) {}
 
   void onEpisode(const std::string& kind, int index, const core::EpisodeOutcome& o,
                  const core::LoopState&, std::int64_t) override {
@@ -61,6 +65,7 @@ class EpisodeReporter : public core::LoopObserver {
     r.wall_time = static_cast<float>(o.wall_time);
     r.policy_version = agent_->version();
     pub_->publish(r);
+    publishMarker(kind, index, o);
     ROS_INFO("%s episode %d: success %d, return %.0f, %d steps, %.1f s, policy version %llu",
              kind.c_str(), index, o.success ? 1 : 0, o.episode_return, o.steps, o.wall_time,
              static_cast<unsigned long long>(r.policy_version));
@@ -71,7 +76,32 @@ class EpisodeReporter : public core::LoopObserver {
   }
 
  private:
+  // The last episode's result as text above the workspace, for rviz.
+  void publishMarker(const std::string& kind, int index, const core::EpisodeOutcome& o) {
+    visualization_msgs::Marker m;
+    m.header.stamp = ros::Time::now();
+    m.header.frame_id = "link_base";
+    m.ns = "episode";
+    m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.position.x = 0.40;
+    m.pose.position.z = 0.62;
+    m.pose.orientation.w = 1.0;
+    m.scale.z = 0.04;
+    m.color.a = 1.0F;
+    m.color.r = o.success ? 0.2F : 1.0F;
+    m.color.g = o.success ? 1.0F : 0.3F;
+    m.color.b = 0.2F;
+    char text[160];
+    std::snprintf(text, sizeof(text), "%s %s episode %d: %s, return %.0f, policy v%llu",
+                  task_.c_str(), kind.c_str(), index, o.success ? "success" : "no success",
+                  o.episode_return, static_cast<unsigned long long>(agent_->version()));
+    m.text = text;
+    marker_pub_->publish(m);
+  }
+
   ros::Publisher* pub_;
+  ros::Publisher* marker_pub_;
   std::string task_;
   PolicyAgent* agent_;
 };
@@ -120,6 +150,7 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   }
   options_.validate();
   episode_pub_ = nh_.advertise<coder::EpisodeResult>("actor/episode", 10);
+  marker_pub_ = nh_.advertise<visualization_msgs::Marker>("actor/result_marker", 1, /*latch=*/true);
   policy_sub_ = nh_.subscribe("learner/policy", 1, &ActorServer::onPolicy, this);
 }
 
@@ -142,7 +173,7 @@ void ActorServer::run() {
   RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
   env.useTeleop(reward_source_ == "teleop", demo_source_ == "teleop");
   RosReplayStore store;
-  EpisodeReporter reporter(&episode_pub_, task_, &agent_);
+  EpisodeReporter reporter(&episode_pub_, &marker_pub_, task_, &agent_);
   core::CoderConfig config;
   core::TrainingLoop loop(&env, &agent_, &store, config, options_, &reporter);
   core::LoopState state;

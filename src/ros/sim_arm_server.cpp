@@ -4,6 +4,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
 
@@ -29,6 +30,39 @@ sensor_msgs::CameraInfo cameraInfo(int side, double fovy_deg, const std_msgs::He
   return info;
 }
 
+visualization_msgs::Marker boxMarker(const sim::SimConfig& c, const ros::Time& stamp) {
+  visualization_msgs::Marker m;
+  m.header.stamp = stamp;
+  m.header.frame_id = "link_base";
+  m.ns = "workspace";
+  m.type = visualization_msgs::Marker::LINE_LIST;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = 0.004;  // [m] line width
+  m.color.r = 0.2F;
+  m.color.g = 0.6F;
+  m.color.b = 1.0F;
+  m.color.a = 1.0F;
+  const auto& lo = c.box_min;
+  const auto& hi = c.box_max;
+  auto corner = [&](int i) {
+    geometry_msgs::Point p;
+    p.x = (i & 1) ? hi[0] : lo[0];
+    p.y = (i & 2) ? hi[1] : lo[1];
+    p.z = (i & 4) ? hi[2] : lo[2];
+    return p;
+  };
+  // The 12 edges join corners that differ in exactly one coordinate.
+  for (int a = 0; a < 8; ++a) {
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      if ((a & bit) == 0) {
+        m.points.push_back(corner(a));
+        m.points.push_back(corner(a | bit));
+      }
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 SimArmServer::SimArmServer(ros::NodeHandle nh, ros::NodeHandle private_nh) {
@@ -42,6 +76,7 @@ SimArmServer::SimArmServer(ros::NodeHandle nh, ros::NodeHandle private_nh) {
   state_pub_ = nh.advertise<coder::ArmState>("xarm/state", 1, true);
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 1);
   success_pub_ = nh.advertise<std_msgs::Bool>("xarm/success", 1, true);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("xarm/markers", 1, true);
   shoulder_pub_ = nh.advertise<sensor_msgs::Image>("camera_shoulder/image_raw", 1);
   shoulder_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_shoulder/camera_info", 1);
   gripper_pub_ = nh.advertise<sensor_msgs::Image>("camera_gripper/image_raw", 1);
@@ -97,6 +132,24 @@ coder::ArmState SimArmServer::publishAll(bool success) {
   std_msgs::Bool ok;
   ok.data = success;
   success_pub_.publish(ok);
+  visualization_msgs::MarkerArray markers;
+  markers.markers.push_back(boxMarker(sim_->config(), stamp));
+  visualization_msgs::Marker goal;
+  goal.header = markers.markers[0].header;
+  goal.ns = "task_target";
+  goal.type = visualization_msgs::Marker::SPHERE;
+  const auto g = sim_->goal();
+  goal.pose.position.x = g[0];
+  goal.pose.position.y = g[1];
+  goal.pose.position.z = g[2];
+  goal.pose.orientation.w = 1.0;
+  goal.scale.x = goal.scale.y = goal.scale.z = 0.03;
+  goal.color.r = success ? 0.2F : 1.0F;
+  goal.color.g = success ? 1.0F : 0.5F;
+  goal.color.b = 0.1F;
+  goal.color.a = 0.8F;
+  markers.markers.push_back(goal);
+  markers_pub_.publish(markers);
 
   const auto& obs = sim_->observation();
   const auto shoulder = image(obs, 0, stamp, "camera_shoulder_optical_frame");

@@ -69,6 +69,7 @@ class ActorServer {
   PolicyAgent agent_;
   ros::Subscriber policy_sub_;
   ros::Publisher episode_pub_;
+  ros::Publisher marker_pub_;  // actor/result_marker: the last episode as rviz text
 };
 
 }  // namespace bridge

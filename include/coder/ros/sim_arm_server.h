@@ -22,7 +22,8 @@ namespace bridge {
 /// The xarm_sim node's ROS interface: the same arm services and state topics
 /// as the real driver (xarm/step, xarm/reset, xarm/stop, xarm/clear_error,
 /// xarm/state, joint_states), both camera streams with camera_info stamped
-/// after each step, the task's success on xarm/success, and xarm/expert.
+/// after each step, the task's success on xarm/success, the workspace box
+/// and task target on xarm/markers (rviz), and xarm/expert.
 class SimArmServer {
  public:
   /// Reads ~task, ~seed, ~package_root. @throws the simulator's errors
@@ -46,7 +47,7 @@ class SimArmServer {
   std::unique_ptr<sim::XarmSim> sim_;
   bool stopped_ = false;
   std::mutex mutex_;
-  ros::Publisher state_pub_, joints_pub_, success_pub_;
+  ros::Publisher state_pub_, joints_pub_, success_pub_, markers_pub_;
   ros::Publisher shoulder_pub_, shoulder_info_pub_, gripper_pub_, gripper_info_pub_;
   ros::ServiceServer step_srv_, reset_srv_, stop_srv_, clear_srv_, expert_srv_;
 };
