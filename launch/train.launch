@@ -38,6 +38,7 @@
     <!-- Real arm: the operator marks success (B) and gives the demonstrations (LB + sticks). -->
     <param name="reward_source" value="$(eval 'arm' if arg('sim') else 'teleop')"/>
     <param name="demo_source" value="$(eval 'expert' if arg('sim') else 'teleop')"/>
+    <param name="interventions" value="$(eval 'false' if arg('sim') else 'true')"/>
   </node>
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find coder)/rviz/coder.rviz"/>
 </launch>

@@ -14,7 +14,8 @@ EpisodeOutcome EpisodeRunner::run(std::uint64_t seed, const Chooser& choose, boo
   EpisodeOutcome outcome;
   std::vector<std::uint8_t> obs = env_->observation();
   for (int step = 0; step < max_steps_; ++step) {
-    const Action action = choose(obs);
+    Action action = choose(obs);
+    const bool human = env_->intervene(&action);
     const StepResult result = env_->step(action);
     const bool capped = step + 1 == max_steps_;
     Transition t;
@@ -27,12 +28,13 @@ EpisodeOutcome EpisodeRunner::run(std::uint64_t seed, const Chooser& choose, boo
     t.reward = result.reward;
     t.done = result.done || capped;
     t.terminal = result.terminal;
-    t.is_demo = is_demo;
+    t.is_demo = is_demo || human;
     t.episode_id = episode_id;
     t.step = static_cast<std::uint32_t>(step);
     outcome.episode_return += result.reward;
     outcome.success = outcome.success || result.success;
     outcome.steps = step + 1;
+    outcome.interventions += human ? 1 : 0;
     obs = t.next_obs;
     if (on_step) {
       on_step(t);

@@ -128,6 +128,7 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh.param<std::string>("policy_file", policy_file_, "");
   private_nh.param<std::string>("reward_source", reward_source_, "arm");
   private_nh.param<std::string>("demo_source", demo_source_, "expert");
+  private_nh.param("interventions", interventions_, false);
   const auto require = [&](const char* name, const std::string& value, const std::string& a,
                            const std::string& b) {
     if (value != a && value != b) {
@@ -171,7 +172,7 @@ void ActorServer::run() {
   }
   waitForNamedServices({"xarm/reset", "xarm/step"}, 600.0);
   RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
-  env.useTeleop(reward_source_ == "teleop", demo_source_ == "teleop");
+  env.useTeleop(reward_source_ == "teleop", demo_source_ == "teleop", interventions_);
   RosReplayStore store;
   EpisodeReporter reporter(&episode_pub_, &marker_pub_, task_, &agent_);
   core::CoderConfig config;

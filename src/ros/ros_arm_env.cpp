@@ -36,10 +36,11 @@ void RosArmEnv::onImage(int camera, const sensor_msgs::Image::ConstPtr& msg) {
   images_changed_.notify_all();
 }
 
-void RosArmEnv::useTeleop(bool reward, bool demos) {
+void RosArmEnv::useTeleop(bool reward, bool demos, bool interventions) {
   teleop_reward_ = reward;
   teleop_demos_ = demos;
-  if ((reward || demos) && !teleop_sub_) {
+  teleop_interventions_ = interventions;
+  if ((reward || demos || interventions) && !teleop_sub_) {
     teleop_sub_ = nh_.subscribe("teleop/command", 20, &RosArmEnv::onTeleop, this);
   }
 }
@@ -139,6 +140,22 @@ core::StepResult RosArmEnv::step(const core::Action& action) {
 
 bool RosArmEnv::hasExpert() const {
   return teleop_demos_ || ros::service::exists("xarm/expert", false);
+}
+
+bool RosArmEnv::intervene(core::Action* action) {
+  if (!teleop_interventions_) {
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  // A command counts while it is fresh: the teleop node repeats it at its
+  // rate for as long as the deadman is held.
+  if (!teleop_ || teleop_count_ == teleop_used_ ||
+      (ros::Time::now() - teleop_->header.stamp).toSec() > 0.5) {
+    return false;
+  }
+  teleop_used_ = teleop_count_;
+  *action = fromMsg(teleop_->action);
+  return true;
 }
 
 core::Action RosArmEnv::expertAction() {

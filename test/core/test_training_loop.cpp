@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "coder/core/episode_runner.h"
 #include "coder/core/error.h"
 #include "coder/core/training_loop.h"
 
@@ -289,6 +290,44 @@ TEST(TrainingLoop, RejectsBadOptions) {
   EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
   o.learn = false;
   EXPECT_NO_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder));
+}
+
+// A FakeEnv whose operator takes over on the second and third step.
+class InterveningEnv : public FakeEnv {
+ public:
+  bool intervene(Action* action) override {
+    ++asked_;
+    if (asked_ == 2 || asked_ == 3) {
+      *action = Action{1.0F, 0.0F, 0.0F, 0.5F};
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  int asked_ = 0;
+};
+
+TEST(EpisodeRunner, HumanTakeoverIsExecutedAndStoredAsDemonstration) {
+  InterveningEnv env;
+  EpisodeRunner runner(&env, 5);
+  std::vector<Transition> stored;
+  const EpisodeOutcome o = runner.run(
+      7,
+      [](const std::vector<std::uint8_t>&) {
+        return Action{-1.0F, 0.0F, 0.0F, 0.0F};
+      },
+      false, 3, [&](const Transition& t) { stored.push_back(t); });
+  ASSERT_EQ(stored.size(), 5U);  // the policy never walks right: time limit
+  EXPECT_EQ(o.interventions, 2);
+  EXPECT_FALSE(stored[0].is_demo);
+  EXPECT_FLOAT_EQ(stored[0].action.dx, -1.0F);
+  EXPECT_TRUE(stored[1].is_demo);
+  EXPECT_TRUE(stored[2].is_demo);
+  EXPECT_FLOAT_EQ(stored[1].action.dx, 1.0F);  // the executed action, not the policy's
+  EXPECT_FLOAT_EQ(stored[1].action.gripper, 0.5F);
+  EXPECT_FALSE(stored[3].is_demo);
+  EXPECT_EQ(stored[2].next_obs, std::vector<std::uint8_t>(96, 20));  // two steps right
 }
 
 TEST(LoopState, RoundTripsAndRejectsGarbage) {

@@ -35,6 +35,10 @@ class Env {
   virtual bool hasExpert() const { return false; }
   /// The demonstrator's action for the current state.
   virtual Action expertAction();
+  /// Human takeover: when an operator is steering right now, replaces
+  /// `action` with theirs and returns true; the step is then stored as a
+  /// demonstration. The default never intervenes.
+  virtual bool intervene(Action* /*action*/) { return false; }
 };
 
 }  // namespace core

@@ -16,6 +16,7 @@ struct EpisodeOutcome {
   float episode_return = 0.0F;
   int steps = 0;
   double wall_time = 0.0;  ///< [s] reset to last step
+  int interventions = 0;   ///< steps a human took over (stored as demonstrations)
 };
 
 /// Runs episodes on an Env: reset, act until done, and hand every transition

@@ -43,7 +43,11 @@ class RosArmEnv : public core::Env {
   /// press on teleop/command (reward 1 on every step from the press to the
   /// end of the episode) instead of the arm's step response; `demos` makes
   /// the joystick the demonstrator.
-  void useTeleop(bool reward, bool demos);
+  /// `interventions`: while the operator holds the deadman during an
+  /// episode, their action replaces the policy's and the step is stored as a
+  /// demonstration.
+  void useTeleop(bool reward, bool demos, bool interventions = false);
+  bool intervene(core::Action* action) override;
 
  private:
   void onImage(int camera, const sensor_msgs::Image::ConstPtr& msg);
@@ -62,6 +66,7 @@ class RosArmEnv : public core::Env {
   std::vector<std::uint8_t> obs_;
   bool teleop_reward_ = false;
   bool teleop_demos_ = false;
+  bool teleop_interventions_ = false;
   bool success_pressed_ = false;           // guarded by mutex_; cleared at reset
   coder::TeleopCommand::ConstPtr teleop_;  // newest command with the deadman held
   std::uint64_t teleop_count_ = 0;         // of such commands
