@@ -51,6 +51,7 @@ add_library(coder_core
   src/core/action.cpp
   src/core/atomic_file.cpp
   src/core/coder_config.cpp
+  src/core/csv_log.cpp
   src/core/env.cpp
   src/core/episode_runner.cpp
   src/core/memory_tuning.cpp

@@ -39,6 +39,7 @@
     <param name="reward_source" value="$(eval 'arm' if arg('sim') else 'teleop')"/>
     <param name="demo_source" value="$(eval 'expert' if arg('sim') else 'teleop')"/>
     <param name="interventions" value="$(eval 'false' if arg('sim') else 'true')"/>
+    <param name="log_dir" value="$(arg run_dir)"/>
   </node>
   <node if="$(arg rviz)" name="rviz" pkg="rviz" type="rviz" args="-d $(find coder)/rviz/coder.rviz"/>
 </launch>

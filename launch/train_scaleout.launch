@@ -32,6 +32,7 @@
       <param name="demos" value="$(arg demos)"/>
       <param name="episodes" value="$(arg episodes)"/>
       <param name="seed" value="0"/>
+      <param name="log_dir" value="$(arg run_dir)/arm0"/>
     </node>
   </group>
 
@@ -50,6 +51,7 @@
       <param name="demos" value="0"/>
       <param name="episodes" value="$(arg episodes)"/>
       <param name="seed" value="1"/>
+      <param name="log_dir" value="$(arg run_dir)/arm1"/>
     </node>
   </group>
 </launch>

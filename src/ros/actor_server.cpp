@@ -3,9 +3,13 @@
 #include <coder/EpisodeResult.h>
 #include <visualization_msgs/Marker.h>
 
+#include <sys/stat.h>
+
 #include <cstdio>
+#include <memory>
 
 #include "coder/core/atomic_file.h"
+#include "coder/core/csv_log.h"
 #include "coder/core/error.h"
 
 namespace coder {
@@ -48,12 +52,23 @@ namespace {
 // Publishes each episode and logs a line a person can read.
 class EpisodeReporter : public core::LoopObserver {
  public:
+  /// `log_dir` non-empty: also append episodes.csv and evals.csv there (the
+  /// columns of coder_experiment's, so scripts/plot_runs.py draws both).
   EpisodeReporter(ros::Publisher* pub, ros::Publisher* marker_pub, std::string task,
-                  PolicyAgent* agent)
-      : pub_(pub), marker_pub_(marker_pub), task_(std::move(task)), agent_(agent) {}
+                  PolicyAgent* agent, const std::string& log_dir)
+      : pub_(pub), marker_pub_(marker_pub), task_(std::move(task)), agent_(agent) {
+    if (!log_dir.empty()) {
+      ::mkdir(log_dir.c_str(), 0755);
+      episodes_ = std::make_unique<core::CsvLog>(
+          log_dir + "/episodes.csv",
+          "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed");
+      evals_ = std::make_unique<core::CsvLog>(
+          log_dir + "/evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed");
+    }
+  }
 
   void onEpisode(const std::string& kind, int index, const core::EpisodeOutcome& o,
-                 const core::LoopState&, std::int64_t) override {
+                 const core::LoopState& state, std::int64_t) override {
     coder::EpisodeResult r;
     r.header.stamp = ros::Time::now();
     r.task = task_;
@@ -66,11 +81,23 @@ class EpisodeReporter : public core::LoopObserver {
     r.policy_version = agent_->version();
     pub_->publish(r);
     publishMarker(kind, index, o);
+    if (episodes_) {
+      episodes_->row() << kind << "," << index << "," << (o.success ? 1 : 0) << ","
+                       << o.episode_return << "," << o.steps << "," << o.wall_time << ","
+                       << state.env_steps << "," << r.policy_version << "," << elapsed() << "\n";
+      episodes_->flush();
+    }
     ROS_INFO("%s episode %d: success %d, return %.0f, %d steps, %.1f s, policy version %llu",
              kind.c_str(), index, o.success ? 1 : 0, o.episode_return, o.steps, o.wall_time,
              static_cast<unsigned long long>(r.policy_version));
   }
-  void onEvaluation(int after, int successes, int episodes, bool) override {
+  void onEvaluation(int after, int successes, int episodes, bool final) override {
+    if (evals_) {
+      evals_->row() << after << "," << successes << "," << episodes << ","
+                    << (episodes > 0 ? static_cast<double>(successes) / episodes : 0.0) << ","
+                    << (final ? 1 : 0) << "," << agent_->version() << "," << elapsed() << "\n";
+      evals_->flush();
+    }
     ROS_INFO("evaluation after %d episodes: %d/%d successes (policy version %llu)", after,
              successes, episodes, static_cast<unsigned long long>(agent_->version()));
   }
@@ -100,9 +127,13 @@ class EpisodeReporter : public core::LoopObserver {
     marker_pub_->publish(m);
   }
 
+  double elapsed() const { return (ros::WallTime::now() - start_).toSec(); }
+
   ros::Publisher* pub_;
   ros::Publisher* marker_pub_;
   std::string task_;
+  std::unique_ptr<core::CsvLog> episodes_, evals_;
+  ros::WallTime start_ = ros::WallTime::now();
   PolicyAgent* agent_;
 };
 
@@ -129,6 +160,7 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh.param<std::string>("reward_source", reward_source_, "arm");
   private_nh.param<std::string>("demo_source", demo_source_, "expert");
   private_nh.param("interventions", interventions_, false);
+  private_nh.param<std::string>("log_dir", log_dir_, "");
   const auto require = [&](const char* name, const std::string& value, const std::string& a,
                            const std::string& b) {
     if (value != a && value != b) {
@@ -174,7 +206,7 @@ void ActorServer::run() {
   RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
   env.useTeleop(reward_source_ == "teleop", demo_source_ == "teleop", interventions_);
   RosReplayStore store;
-  EpisodeReporter reporter(&episode_pub_, &marker_pub_, task_, &agent_);
+  EpisodeReporter reporter(&episode_pub_, &marker_pub_, task_, &agent_, log_dir_);
   core::CoderConfig config;
   core::TrainingLoop loop(&env, &agent_, &store, config, options_, &reporter);
   core::LoopState state;

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "coder/core/atomic_file.h"
+#include "coder/core/csv_log.h"
 #include "coder/core/error.h"
 
 namespace coder {
@@ -33,8 +34,10 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   private_nh.param("demos", demos_, 10);
   private_nh.param("publish_every", publish_every_, 100);
   private_nh.param("checkpoint_every", checkpoint_every_, 500);
-  if (publish_every_ < 1 || checkpoint_every_ < 1 || demos_ < 0) {
-    throw ConfigError("learner: ~publish_every and ~checkpoint_every must be >= 1, ~demos >= 0");
+  private_nh.param("stats_every", stats_every_, 50);
+  if (publish_every_ < 1 || checkpoint_every_ < 1 || stats_every_ < 1 || demos_ < 0) {
+    throw ConfigError(
+        "learner: ~publish_every, ~checkpoint_every and ~stats_every must be >= 1, ~demos >= 0");
   }
   ::mkdir(run_dir_.c_str(), 0755);
   agent_ = std::make_unique<learning::SacAgent>(config_);
@@ -45,6 +48,11 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
                     << ckpt << " at " << agent_->updates()
                     << " updates (pre-trained: " << (agent_->pretrained() ? "yes" : "no") << ")");
   }
+  train_csv_ = std::make_unique<core::CsvLog>(
+      run_dir_ + "/train.csv",
+      "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed");
+  pretrain_csv_ =
+      std::make_unique<core::CsvLog>(run_dir_ + "/pretrain.csv", "iteration,loss,accuracy,elapsed");
   policy_pub_ = nh_.advertise<coder::PolicyWeights>("learner/policy", 1, /*latch=*/true);
   stats_pub_ = nh_.advertise<coder::TrainingStats>("learner/stats", 10);
 }
@@ -132,6 +140,9 @@ void LearnerServer::run() {
         s.contrastive_loss = metric(m, "contrastive_loss");
         s.contrastive_accuracy = metric(m, "contrastive_accuracy");
         stats_pub_.publish(s);
+        pretrain_csv_->row() << i << "," << s.contrastive_loss << "," << s.contrastive_accuracy
+                             << "," << (ros::WallTime::now() - started_).toSec() << "\n";
+        pretrain_csv_->flush();
       }
     }
     agent_->finishPretraining();
@@ -166,7 +177,7 @@ void LearnerServer::run() {
       if (n % checkpoint_every_ == 0) {
         checkpoint();
       }
-      if (n % 50 == 0) {
+      if (n % stats_every_ == 0) {
         const ros::WallTime now = ros::WallTime::now();
         coder::TrainingStats s;
         s.header.stamp = ros::Time::now();
@@ -183,6 +194,10 @@ void LearnerServer::run() {
         s.updates_per_second =
             static_cast<float>((n - updates_at_report) / (now - last_report).toSec());
         stats_pub_.publish(s);
+        train_csv_->row() << n << "," << s.critic_loss << "," << s.actor_loss << "," << s.alpha
+                          << "," << s.entropy << "," << s.mean_q << "," << metric(latest, "bc_loss")
+                          << "," << (now - started_).toSec() << "\n";
+        train_csv_->flush();
         last_report = now;
         updates_at_report = n;
       }

@@ -20,6 +20,7 @@
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/coder_config.h"
+#include "coder/core/csv_log.h"
 #include "coder/core/error.h"
 #include "coder/core/training_loop.h"
 #include "coder/learning/sac_agent.h"
@@ -132,24 +133,6 @@ void makeDirectories(const std::string& path) {
 }
 
 // An append-only CSV with a header written once.
-class Csv {
- public:
-  Csv(const std::string& path, const std::string& header) {
-    const bool fresh = !std::ifstream(path).good();
-    out_.open(path, std::ios::app);
-    if (!out_) {
-      throw coder::Error(path + ": cannot open for writing");
-    }
-    if (fresh) {
-      out_ << header << "\n";
-    }
-  }
-  std::ofstream& row() { return out_; }
-  void flush() { out_.flush(); }
-
- private:
-  std::ofstream out_;
-};
 
 double metric(const Metrics& m, const char* key) {
   const auto it = m.find(key);
@@ -258,7 +241,7 @@ class RunObserver : public coder::core::LoopObserver {
   const Args& args_;
   coder::learning::SacAgent* agent_;
   LoopState* state_;
-  Csv episodes_, evals_, train_, pretrain_;
+  coder::core::CsvLog episodes_, evals_, train_, pretrain_;
   std::chrono::steady_clock::time_point start_;
   double base_elapsed_;
   double loss_sum_ = 0.0, acc_sum_ = 0.0;

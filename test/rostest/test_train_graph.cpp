@@ -10,6 +10,8 @@
 #include <coder/Stats.h>
 
 #include <atomic>
+#include <fstream>
+#include <string>
 
 namespace {
 
@@ -28,16 +30,32 @@ void onEpisode(const coder::EpisodeResult::ConstPtr& msg) {
   }
 }
 
+// Data rows of a CSV file whose header starts with `header`; -1 when the
+// file is missing or has another header.
+int csvRows(const std::string& path, const std::string& header) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind(header, 0) != 0) {
+    return -1;
+  }
+  int rows = 0;
+  while (std::getline(in, line)) {
+    rows += line.empty() ? 0 : 1;
+  }
+  return rows;
+}
+
 TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
   ros::NodeHandle nh;
   ros::Subscriber policy = nh.subscribe("learner/policy", 1, onPolicy);
   ros::Subscriber episodes = nh.subscribe("actor/episode", 100, onEpisode);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(200);
-  while ((g_evaluations_with_policy < 1 || g_training_episodes < 2) &&
+  // Version 1 is the pre-trained policy; version 2 comes after 20 SAC updates.
+  while ((g_evaluations_with_policy < 1 || g_training_episodes < 2 || g_policy_version < 2) &&
          ros::WallTime::now() < deadline) {
     ros::WallDuration(0.1).sleep();
   }
-  EXPECT_GE(g_policy_version.load(), 1U) << "no policy from the learner";
+  EXPECT_GE(g_policy_version.load(), 2U) << "no policy after SAC updates from the learner";
   EXPECT_GE(g_evaluations_with_policy.load(), 1) << "no evaluation with a learned policy";
   EXPECT_GE(g_training_episodes.load(), 2) << "the actor did not act with a learned policy";
   coder::Stats stats;
@@ -45,6 +63,15 @@ TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
   EXPECT_EQ(stats.response.stats.demo_episodes, 2U);
   EXPECT_EQ(stats.response.stats.demo_transitions, 100U);  // 2 episodes of 50 steps
   EXPECT_GE(stats.response.stats.online_transitions, 100U);
+
+  // The run directory holds the logs a person plots (scripts/plot_runs.py).
+  std::string run_dir;
+  ASSERT_TRUE(nh.getParam("/learner/run_dir", run_dir));
+  EXPECT_GE(csvRows(run_dir + "/episodes.csv", "kind,index,success,return"),
+            4);  // 2 demos + training
+  EXPECT_GE(csvRows(run_dir + "/evals.csv", "after_episode,successes"), 1);
+  EXPECT_GE(csvRows(run_dir + "/train.csv", "updates,critic_loss"), 1);
+  EXPECT_GE(csvRows(run_dir + "/pretrain.csv", "iteration,loss"), 1);
 }
 
 }  // namespace

@@ -59,10 +59,12 @@ class ActorServer {
 
   ros::NodeHandle nh_;
   std::string task_;
-  std::string policy_file_;     // evaluation of a saved policy instead of training
-  std::string reward_source_;   // arm: the step response (simulator); teleop: the success press
-  std::string demo_source_;     // expert: xarm/expert (simulator); teleop: the joystick
-  bool interventions_ = false;  // the operator can take over during training (teleop/command)
+  std::string policy_file_;    // evaluation of a saved policy instead of training
+  std::string reward_source_;  // arm: the step response (simulator); teleop: the success press
+  std::string demo_source_;    // expert: xarm/expert (simulator); teleop: the joystick
+  bool interventions_ = false;
+  std::string log_dir_;  // episodes.csv and evals.csv go here when set  // the operator can take
+                         // over during training (teleop/command)
   core::LoopOptions options_;
   int episode_length_ = 50;
   int image_size_ = 100;

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "coder/core/coder_config.h"
+#include "coder/core/csv_log.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/ros/ros_replay_store.h"
 
@@ -42,10 +43,13 @@ class LearnerServer {
   int demos_ = 10;
   int publish_every_ = 100;
   int checkpoint_every_ = 500;
+  int stats_every_ = 50;  // [updates] between learner/stats messages and train.csv rows
   std::unique_ptr<learning::SacAgent> agent_;
   RosReplayStore store_;
   std::uint64_t version_ = 0;
   ros::Publisher policy_pub_, stats_pub_;
+  std::unique_ptr<core::CsvLog> train_csv_, pretrain_csv_;  // run_dir/train.csv, pretrain.csv
+  ros::WallTime started_ = ros::WallTime::now();
 
   std::mutex queue_mutex_;
   std::condition_variable queue_cv_;
