@@ -1,0 +1,117 @@
+// A demonstration given with the joystick: while the deadman is held the
+// actor steps the arm with the operator's actions and stores them as one
+// demonstration episode; the success press counts as the task's reward.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <coder/ArmState.h>
+#include <coder/EpisodeResult.h>
+#include <coder/Stats.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <functional>
+#include <mutex>
+
+#include "coder/teleop/joystick_state.h"
+
+namespace {
+
+const char* const kDevice = "/tmp/coder_rostest_js_demos";
+
+using coder::teleop::JoystickEvent;
+
+bool waitFor(const std::function<bool()>& condition, double seconds) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::WallTime::now() < deadline && ros::ok()) {
+    if (condition()) {
+      return true;
+    }
+    ros::WallDuration(0.02).sleep();
+  }
+  return condition();
+}
+
+void send(int fd, std::uint8_t type, std::uint8_t number, std::int16_t value) {
+  JoystickEvent e;
+  e.type = type;
+  e.number = number;
+  e.value = value;
+  std::array<std::uint8_t, JoystickEvent::kSize> bytes{};
+  e.encode(bytes.data());
+  ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+}
+
+class Episodes {
+ public:
+  explicit Episodes(ros::NodeHandle& nh)
+      : sub_(nh.subscribe("actor/episode", 10, &Episodes::on, this)) {}
+  bool last(coder::EpisodeResult* out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    *out = last_;
+    return got_;
+  }
+
+ private:
+  void on(const coder::EpisodeResult::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_ = *m;
+    got_ = true;
+  }
+  std::mutex mutex_;
+  coder::EpisodeResult last_;
+  bool got_ = false;
+  ros::Subscriber sub_;
+};
+
+coder::ReplayStats stats() {
+  coder::Stats srv;
+  EXPECT_TRUE(ros::service::call("replay/stats", srv));
+  return srv.response.stats;
+}
+
+TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
+  ros::NodeHandle nh;
+  Episodes episodes(nh);
+  ASSERT_TRUE(ros::service::waitForService("replay/stats", ros::Duration(60)));
+  ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(60)));
+  ASSERT_EQ(stats().demo_transitions, 0U);
+  ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
+  const int fd = ::open(kDevice, O_WRONLY);  // waits for the teleop node
+  ASSERT_GE(fd, 0);
+  send(fd, JoystickEvent::kButton, 4, 1);     // hold LB
+  send(fd, JoystickEvent::kAxis, 1, -32767);  // forward
+  // A few steps in, the operator presses B: the task is done.
+  waitFor([] { return false; }, 0.4);
+  send(fd, JoystickEvent::kButton, 1, 1);
+  coder::EpisodeResult r;
+  ASSERT_TRUE(waitFor([&] { return episodes.last(&r); }, 60.0))
+      << "no demonstration episode was reported";
+  send(fd, JoystickEvent::kButton, 4, 0);
+  EXPECT_EQ(r.steps, 10U);
+  EXPECT_TRUE(r.success) << "the success press was not counted";
+  EXPECT_GT(r.episode_return, 0.0F);
+  const coder::ReplayStats s = stats();
+  EXPECT_EQ(s.demo_episodes, 1U);
+  EXPECT_EQ(s.demo_transitions, 10U);
+  EXPECT_EQ(s.online_transitions, 0U);
+  ::close(fd);
+  std::remove(kDevice);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  std::remove(kDevice);
+  ros::init(argc, argv, "test_teleop_demos");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  std::remove(kDevice);
+  return rc;
+}
