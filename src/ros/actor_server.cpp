@@ -1,6 +1,7 @@
 #include "coder/ros/actor_server.h"
 
 #include <coder/EpisodeResult.h>
+#include <rosbag/bag.h>
 #include <visualization_msgs/Marker.h>
 
 #include <sys/stat.h>
@@ -11,6 +12,8 @@
 #include "coder/core/atomic_file.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
+#include "coder/ros/demo_bag.h"
+#include "coder/ros/replay_conversions.h"
 
 namespace coder {
 namespace bridge {
@@ -137,6 +140,49 @@ class EpisodeReporter : public core::LoopObserver {
   PolicyAgent* agent_;
 };
 
+// The replay buffer node, and every demonstration stored also written to a
+// bag of coder/Transition on replay/demo_transitions (DemoBag's format:
+// `rosbag play` of it fills any replay_buffer).
+class RecordingStore : public core::TransitionStore {
+ public:
+  RecordingStore(RosReplayStore* store, const std::string& bag_path) : store_(store) {
+    if (!bag_path.empty()) {
+      try {
+        bag_.open(bag_path, rosbag::bagmode::Write);
+      } catch (const rosbag::BagException& e) {
+        throw Error("actor: cannot write the demo bag " + bag_path + ": " + e.what());
+      }
+      recording_ = true;
+    }
+  }
+  std::size_t insert(const std::vector<core::Transition>& transitions) override {
+    const std::size_t n = store_->insert(transitions);
+    if (recording_) {
+      const ros::Time now = ros::Time::now();
+      for (const auto& t : transitions) {
+        if (t.is_demo) {
+          bag_.write(DemoBag::kTopic, now, toMsg(t));
+        }
+      }
+    }
+    return n;
+  }
+  core::Batch sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const override {
+    return store_->sample(n, demo_fraction, rng);
+  }
+  core::Batch sampleDemoFrames(std::size_t n, std::mt19937_64* rng) const override {
+    return store_->sampleDemoFrames(n, rng);
+  }
+  std::uint64_t demoEpisodes() const override { return store_->demoEpisodes(); }
+  std::uint64_t demoTransitions() const override { return store_->demoTransitions(); }
+  std::uint64_t size() const override { return store_->size(); }
+
+ private:
+  RosReplayStore* store_;
+  rosbag::Bag bag_;
+  bool recording_ = false;
+};
+
 }  // namespace
 
 ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
@@ -161,6 +207,7 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   private_nh.param<std::string>("demo_source", demo_source_, "expert");
   private_nh.param("interventions", interventions_, false);
   private_nh.param<std::string>("log_dir", log_dir_, "");
+  private_nh.param<std::string>("demo_bag", demo_bag_, "");
   const auto require = [&](const char* name, const std::string& value, const std::string& a,
                            const std::string& b) {
     if (value != a && value != b) {
@@ -205,7 +252,8 @@ void ActorServer::run() {
   waitForNamedServices({"xarm/reset", "xarm/step"}, 600.0);
   RosArmEnv env(nh_, task_, episode_length_, image_size_, image_timeout_);
   env.useTeleop(reward_source_ == "teleop", demo_source_ == "teleop", interventions_);
-  RosReplayStore store;
+  RosReplayStore replay;
+  RecordingStore store(&replay, demo_bag_);
   EpisodeReporter reporter(&episode_pub_, &marker_pub_, task_, &agent_, log_dir_);
   core::CoderConfig config;
   core::TrainingLoop loop(&env, &agent_, &store, config, options_, &reporter);

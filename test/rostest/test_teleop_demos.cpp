@@ -7,6 +7,8 @@
 #include <coder/ArmState.h>
 #include <coder/EpisodeResult.h>
 #include <coder/Stats.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -99,6 +101,24 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   EXPECT_EQ(s.demo_episodes, 1U);
   EXPECT_EQ(s.demo_transitions, 10U);
   EXPECT_EQ(s.online_transitions, 0U);
+  // ... and in the demo bag, complete once the actor is done and closes it.
+  std::string bag_path;
+  ASSERT_TRUE(nh.getParam("/actor/demo_bag", bag_path));
+  int in_bag = -1;
+  waitFor(
+      [&] {
+        try {
+          rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+          rosbag::View view(bag, rosbag::TopicQuery("/replay/demo_transitions"));
+          in_bag = static_cast<int>(view.size());
+        } catch (const rosbag::BagException&) {
+          in_bag = -1;  // still being written
+        }
+        return in_bag == 10;
+      },
+      30.0);
+  EXPECT_EQ(in_bag, 10) << bag_path;
+  std::remove(bag_path.c_str());
   ::close(fd);
   std::remove(kDevice);
 }

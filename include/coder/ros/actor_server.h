@@ -63,8 +63,9 @@ class ActorServer {
   std::string reward_source_;  // arm: the step response (simulator); teleop: the success press
   std::string demo_source_;    // expert: xarm/expert (simulator); teleop: the joystick
   bool interventions_ = false;
-  std::string log_dir_;  // episodes.csv and evals.csv go here when set  // the operator can take
-                         // over during training (teleop/command)
+  std::string log_dir_;   // episodes.csv and evals.csv go here when set
+  std::string demo_bag_;  // every stored demonstration is also written to this bag when set  // the
+                          // operator can take over during training (teleop/command)
   core::LoopOptions options_;
   int episode_length_ = 50;
   int image_size_ = 100;
