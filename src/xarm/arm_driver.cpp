@@ -448,12 +448,18 @@ void ArmDriver::watchdog() {
     }
     if (lost) {
       // Reconnect and make sure the arm is stopped before anything else.
+      // The connection counts as back once the stop went through and the
+      // reports flow again; until then the stop is repeated.
       if (now >= next_reconnect) {
         try {
           client_.call(Commands::setState(StateCommand::kStop));
-          say("xarm: reconnected; the arm was stopped; call xarm/clear_error to resume");
-          std::lock_guard<std::mutex> lock(mutex_);
-          connection_lost_ = false;
+          if (reports_.age() <= silence) {
+            say("xarm: reconnected; the arm was stopped; call xarm/clear_error to resume");
+            std::lock_guard<std::mutex> lock(mutex_);
+            connection_lost_ = false;
+          } else {
+            next_reconnect = now + milliseconds(50);
+          }
         } catch (const Error&) {
           next_reconnect = now + milliseconds(200);
         }
