@@ -1,0 +1,14 @@
+task: drawer
+method: coder
+demos: 10
+pretrain: true
+augmentation: true
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 4000
+final_successes: 30
+final_episodes: 30
+first_success_episode: 9
+first_success_wall_time: 1271.4
+wall_time: 3879.35
