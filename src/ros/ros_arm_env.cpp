@@ -51,6 +51,9 @@ void RosArmEnv::onTeleop(const coder::TeleopCommand::ConstPtr& msg) {
     if (msg->success) {
       success_pressed_ = true;
     }
+    if (msg->start) {
+      ++start_presses_;
+    }
     if (msg->deadman) {
       teleop_ = msg;
       ++teleop_count_;
@@ -109,6 +112,28 @@ void RosArmEnv::reset(std::uint64_t seed) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     success_pressed_ = false;
+  }
+  if (teleop_reward_) {
+    // A person resets the real scene: the episode starts on their Start press.
+    // A press since the previous episode ended counts, also one given while
+    // the arm was still moving home.
+    std::unique_lock<std::mutex> lock(mutex_);
+    ros::WallTime next_hint = ros::WallTime::now();
+    while (start_presses_ == start_used_) {
+      if (!ros::ok()) {
+        throw Error("shutting down while waiting for the Start button");
+      }
+      if (ros::WallTime::now() >= next_hint) {
+        ROS_INFO_STREAM("actor: the arm is home; set up the scene, then press Start");
+        next_hint = ros::WallTime::now() + ros::WallDuration(30.0);
+      }
+      images_changed_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+    start_used_ = start_presses_;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    success_pressed_ = false;
     teleop_used_ = teleop_count_;  // commands given before the episode do not count
   }
   waitForImages(srv.response.state.header.stamp);
@@ -135,6 +160,10 @@ core::StepResult RosArmEnv::step(const core::Action& action) {
     r.reward = success_pressed_ ? 1.0F : 0.0F;
   }
   r.done = steps_ >= episode_length_;
+  if (r.done) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    start_used_ = start_presses_;  // the next episode needs a press after this one
+  }
   return r;
 }
 

@@ -1,4 +1,5 @@
-// A demonstration given with the joystick: while the deadman is held the
+// A demonstration given with the joystick: the episode starts on Start;
+// while the deadman is held the
 // actor steps the arm with the operator's actions and stores them as one
 // demonstration episode; the success press counts as the task's reward.
 #include <gtest/gtest.h>
@@ -85,6 +86,7 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
   const int fd = ::open(kDevice, O_WRONLY);  // waits for the teleop node
   ASSERT_GE(fd, 0);
+  send(fd, JoystickEvent::kButton, 7, 1);     // Start: the scene is set up
   send(fd, JoystickEvent::kButton, 4, 1);     // hold LB
   send(fd, JoystickEvent::kAxis, 1, -32767);  // forward
   // A few steps in, the operator presses B: the task is done.

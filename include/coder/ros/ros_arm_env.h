@@ -41,7 +41,8 @@ class RosArmEnv : public core::Env {
 
   /// Real arm: `reward` takes the sparse reward from the operator's success
   /// press on teleop/command (reward 1 on every step from the press to the
-  /// end of the episode) instead of the arm's step response; `demos` makes
+  /// end of the episode) instead of the arm's step response, and each
+  /// episode starts on the operator's Start press after the arm is home; `demos` makes
   /// the joystick the demonstrator.
   /// `interventions`: while the operator holds the deadman during an
   /// episode, their action replaces the policy's and the step is stored as a
@@ -71,6 +72,8 @@ class RosArmEnv : public core::Env {
   coder::TeleopCommand::ConstPtr teleop_;  // newest command with the deadman held
   std::uint64_t teleop_count_ = 0;         // of such commands
   std::uint64_t teleop_used_ = 0;
+  std::uint64_t start_presses_ = 0;  // Start button presses seen
+  std::uint64_t start_used_ = 0;     // of them, those that started an episode or came during one
   ros::Subscriber shoulder_sub_, gripper_sub_, teleop_sub_;
 };
 
