@@ -161,8 +161,13 @@ TEST(TrainFaults, LearnerAndReplayBufferRestartsLoseNothing) {
   // all there, and the actor's inserts go through again.
   const coder::ReplayStats before_replay = replayStats();
   kill("/replay_buffer");
+  // The old node must be gone before the new one starts (its services linger
+  // in the master for a moment after the kill).
+  ASSERT_TRUE(waitFor([] { return !ros::service::exists("replay/stats", false); }, 30.0));
   restart("replay_buffer");
-  ASSERT_TRUE(ros::service::waitForService("replay/stats", ros::Duration(60)));
+  coder::Stats probe;
+  ASSERT_TRUE(waitFor([&] { return ros::service::call("replay/stats", probe); }, 60.0))
+      << "the restarted replay buffer did not come up";
   const coder::ReplayStats reloaded = replayStats();
   EXPECT_EQ(reloaded.demo_transitions, before_replay.demo_transitions);
   EXPECT_GE(reloaded.online_transitions, before_replay.online_transitions)
