@@ -1,0 +1,14 @@
+task: switch
+method: coder
+demos: 10
+pretrain: true
+augmentation: true
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 4000
+final_successes: 23
+final_episodes: 30
+first_success_episode: 27
+first_success_wall_time: 1359.85
+wall_time: 2406.44
