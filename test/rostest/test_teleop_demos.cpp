@@ -86,15 +86,23 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
   const int fd = ::open(kDevice, O_WRONLY);  // waits for the teleop node
   ASSERT_GE(fd, 0);
-  send(fd, JoystickEvent::kButton, 7, 1);     // Start: the scene is set up
   send(fd, JoystickEvent::kButton, 4, 1);     // hold LB
   send(fd, JoystickEvent::kAxis, 1, -32767);  // forward
-  // A few steps in, the operator presses B: the task is done.
-  waitFor([] { return false; }, 0.4);
-  send(fd, JoystickEvent::kButton, 1, 1);
+  // Start (the scene is set up) and B (the task is done), pressed and released
+  // again and again: the actor may subscribe to teleop/command only after the
+  // first presses, and presses before the episode starts do not count. Each
+  // press is held for longer than the teleop node's period so that it sees it.
   coder::EpisodeResult r;
-  ASSERT_TRUE(waitFor([&] { return episodes.last(&r); }, 60.0))
-      << "no demonstration episode was reported";
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+  while (!episodes.last(&r) && ros::WallTime::now() < deadline) {
+    send(fd, JoystickEvent::kButton, 7, 1);
+    send(fd, JoystickEvent::kButton, 1, 1);
+    waitFor([] { return false; }, 0.25);
+    send(fd, JoystickEvent::kButton, 7, 0);
+    send(fd, JoystickEvent::kButton, 1, 0);
+    waitFor([] { return false; }, 0.25);
+  }
+  ASSERT_TRUE(episodes.last(&r)) << "no demonstration episode was reported";
   send(fd, JoystickEvent::kButton, 4, 0);
   EXPECT_EQ(r.steps, 10U);
   EXPECT_TRUE(r.success) << "the success press was not counted";
