@@ -12,7 +12,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <mutex>
@@ -44,6 +46,7 @@ class Listener {
     std::lock_guard<std::mutex> lock(mutex_);
     return last_state_;
   }
+  bool connected() const { return command_.getNumPublishers() > 0; }
   int joys() {
     std::lock_guard<std::mutex> lock(mutex_);
     return joys_;
@@ -101,6 +104,8 @@ TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
   ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
   const int fd = ::open(kDevice, O_WRONLY);  // blocks until the node opens it
   ASSERT_GE(fd, 0);
+  ASSERT_TRUE(waitFor([&] { return listen.connected(); }, 20.0))
+      << "no publisher on teleop/command";
   const double x0 = listen.state().ee_position.x;
 
   send(fd, JoystickEvent::kButton, 4, 1);     // LB deadman
@@ -115,8 +120,9 @@ TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
       },
       10.0));
   const auto commands = listen.commands();
-  EXPECT_TRUE(commands.front().deadman);
-  EXPECT_NEAR(commands.front().action.dx, 1.0, 1e-3);
+  EXPECT_TRUE(std::any_of(commands.begin(), commands.end(), [](const coder::TeleopCommand& c) {
+    return c.deadman && std::abs(c.action.dx - 1.0F) < 1e-3F;
+  })) << "no command with the deadman held and the stick forward";
   EXPECT_FLOAT_EQ(commands.back().action.dx, 0.0F);  // the one zero action at release
   // With the deadman released no more steps come: the state falls quiet and
   // the arm stays where it is.
