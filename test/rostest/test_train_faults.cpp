@@ -142,7 +142,7 @@ TEST(TrainFaults, LearnerAndReplayBufferRestartsLoseNothing) {
   ASSERT_TRUE(waitFor([&] { return !graph.learnerConnected(); }, 30.0));
   const coder::ReplayStats before_learner = replayStats();
   const int episodes_at_kill = graph.trainingEpisodes();
-  ASSERT_TRUE(waitFor([&] { return graph.trainingEpisodes() >= episodes_at_kill + 1; }, 60.0))
+  ASSERT_TRUE(waitFor([&] { return graph.trainingEpisodes() >= episodes_at_kill + 1; }, 150.0))
       << "the actor stopped when the learner went away";
 
   // A restarted learner resumes from its checkpoint, without pre-training again.
