@@ -4,9 +4,8 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 
-#include <cmath>
-
 #include "coder/core/error.h"
+#include "coder/ros/conversions.h"
 
 namespace coder {
 namespace bridge {
@@ -67,17 +66,7 @@ void CameraServer::tick(const ros::WallTimerEvent&) {
   img.encoding = "rgb8";
   img.step = static_cast<std::uint32_t>(3 * c.image_size);
   img.data = rgb_;
-  sensor_msgs::CameraInfo info;
-  info.header = img.header;
-  info.width = info.height = img.width;
-  info.distortion_model = "plumb_bob";
-  info.D = {0, 0, 0, 0, 0};
-  const double f = 0.5 * c.image_size / std::tan(0.5 * c.fovy * M_PI / 180.0);
-  const double centre = 0.5 * c.image_size;
-  info.K = {f, 0, centre, 0, f, centre, 0, 0, 1};
-  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  info.P = {f, 0, centre, 0, 0, f, centre, 0, 0, 0, 1, 0};
-  info_pub_.publish(info);
+  info_pub_.publish(cameraInfo(c.image_size, c.fovy, img.header));
   image_pub_.publish(img);
 }
 

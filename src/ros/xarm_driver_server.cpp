@@ -7,6 +7,7 @@
 
 #include "coder/core/error.h"
 #include "coder/ros/conversions.h"
+#include "coder/sim/xarm_sim.h"
 
 namespace coder {
 namespace bridge {
@@ -97,14 +98,7 @@ void XarmDriverServer::publish(const ros::WallTimerEvent&) {
   state_pub_.publish(state);
   sensor_msgs::JointState joints;
   joints.header.stamp = state.header.stamp;
-  joints.name = {"joint1",
-                 "joint2",
-                 "joint3",
-                 "joint4",
-                 "joint5",
-                 "joint6",
-                 "left_finger_joint",
-                 "right_finger_joint"};
+  joints.name = sim::XarmSim::jointNames();  // the URDF's joints, as the simulator names them
   joints.position.assign(s.joints.begin(), s.joints.begin() + 6);
   joints.position.push_back(0.5 * s.gripper_aperture);
   joints.position.push_back(0.5 * s.gripper_aperture);
