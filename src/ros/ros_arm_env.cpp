@@ -1,10 +1,7 @@
 #include "coder/ros/ros_arm_env.h"
 
-#include <coder/Expert.h>
-#include <coder/Reset.h>
-#include <coder/Step.h>
-
 #include <chrono>
+#include <random>
 
 #include "coder/core/error.h"
 #include "coder/ros/conversions.h"
@@ -18,7 +15,9 @@ RosArmEnv::RosArmEnv(ros::NodeHandle nh, std::string task, int episode_length, i
       task_(std::move(task)),
       episode_length_(episode_length),
       image_size_(image_size),
-      image_timeout_(image_timeout) {
+      image_timeout_(image_timeout),
+      step_sequence_(std::random_device{}() |
+                     (static_cast<std::uint64_t>(std::random_device{}()) << 32)) {
   shoulder_sub_ = nh_.subscribe<sensor_msgs::Image>(
       "camera_shoulder/image_raw", 2,
       [this](const sensor_msgs::Image::ConstPtr& m) { onImage(0, m); });
@@ -102,9 +101,7 @@ void RosArmEnv::reset(std::uint64_t seed) {
   coder::Reset srv;
   srv.request.task = task_;
   srv.request.seed = static_cast<std::int64_t>(seed);
-  if (!ros::service::call("xarm/reset", srv)) {
-    throw Error("xarm/reset is not available");
-  }
+  reset_link_.call(&srv);
   if (!srv.response.ok) {
     throw Error("xarm/reset refused: " + srv.response.message);
   }
@@ -143,9 +140,11 @@ core::StepResult RosArmEnv::step(const core::Action& action) {
   action.validate();
   coder::Step srv;
   srv.request.action = toMsg(action);
-  if (!ros::service::call("xarm/step", srv)) {
-    throw Error("xarm/step is not available");
+  if (++step_sequence_ == 0) {
+    ++step_sequence_;  // 0 means "no sequence"
   }
+  srv.request.sequence = step_sequence_;
+  step_link_.call(&srv);
   if (!srv.response.ok) {
     throw Error("xarm/step refused: " + srv.response.message);
   }
@@ -207,8 +206,9 @@ core::Action RosArmEnv::expertAction() {
     return fromMsg(teleop_->action);
   }
   coder::Expert srv;
-  if (!ros::service::call("xarm/expert", srv) || !srv.response.ok) {
-    throw Error("xarm/expert is not available: demonstrations need the simulator or teleop");
+  expert_link_.call(&srv);
+  if (!srv.response.ok) {
+    throw Error("xarm/expert refused: " + srv.response.message);
   }
   return fromMsg(srv.response.action);
 }

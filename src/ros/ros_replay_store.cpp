@@ -1,28 +1,10 @@
 #include "coder/ros/ros_replay_store.h"
 
-#include <coder/Insert.h>
-#include <coder/Sample.h>
-#include <coder/Stats.h>
-
-#include <algorithm>
-
 #include "coder/core/error.h"
 #include "coder/ros/replay_conversions.h"
 
 namespace coder {
 namespace bridge {
-
-namespace {
-
-coder::ReplayStats stats() {
-  coder::Stats srv;
-  if (!ros::service::call("replay/stats", srv)) {
-    throw Error("replay/stats is not available: is the replay_buffer node running?");
-  }
-  return srv.response.stats;
-}
-
-}  // namespace
 
 void waitForNamedServices(const std::vector<std::string>& names, double timeout_s) {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
@@ -46,24 +28,17 @@ std::size_t RosReplayStore::insert(const std::vector<core::Transition>& transiti
   for (const auto& t : transitions) {
     srv.request.transitions.push_back(toMsg(t));
   }
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(retry_limit_s_);
-  double backoff = 0.1;
-  while (ros::ok()) {
-    if (ros::service::call("replay/insert", srv)) {
-      if (!srv.response.ok) {
-        throw InvalidInput("replay/insert refused: " + srv.response.message);
-      }
-      return srv.response.stored;
-    }
-    if (ros::WallTime::now() > deadline) {
-      break;
-    }
-    ROS_WARN_STREAM_THROTTLE(
-        5.0, "replay/insert unavailable; retrying " << transitions.size() << " transitions");
-    ros::WallDuration(backoff).sleep();
-    backoff = std::min(2.0, backoff * 2);
+  insert_.call(&srv);
+  if (!srv.response.ok) {
+    throw InvalidInput("replay/insert refused: " + srv.response.message);
   }
-  throw Error("replay/insert did not answer for " + std::to_string(retry_limit_s_) + " s");
+  return srv.response.stored;
+}
+
+coder::ReplayStats RosReplayStore::stats() const {
+  coder::Stats srv;
+  stats_.call(&srv);
+  return srv.response.stats;
 }
 
 core::Batch RosReplayStore::sample(std::size_t n, double demo_fraction,
@@ -72,9 +47,7 @@ core::Batch RosReplayStore::sample(std::size_t n, double demo_fraction,
   srv.request.batch_size = static_cast<std::uint32_t>(n);
   srv.request.demo_fraction = static_cast<float>(demo_fraction);
   srv.request.seed = (*rng)() | 1U;
-  if (!ros::service::call("replay/sample", srv)) {
-    throw Error("replay/sample is not available: is the replay_buffer node running?");
-  }
+  sample_.call(&srv);
   if (!srv.response.ok) {
     throw Error("replay/sample refused: " + srv.response.message);
   }

@@ -151,6 +151,9 @@ coder::ArmState SimArmServer::publishAll(bool success) {
 
 bool SimArmServer::step(coder::Step::Request& req, coder::Step::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (repeats_.answerRepeat(req, &res)) {
+    return true;
+  }
   if (stopped_) {
     res.ok = false;
     res.message = "arm is stopped: call xarm/clear_error first";
@@ -168,6 +171,7 @@ bool SimArmServer::step(coder::Step::Request& req, coder::Step::Response& res) {
     res.message = e.what();
     ROS_WARN_STREAM("xarm/step refused: " << e.what());
   }
+  repeats_.remember(req, res);
   return true;
 }
 

@@ -106,6 +106,11 @@ void XarmDriverServer::publish(const ros::WallTimerEvent&) {
 }
 
 bool XarmDriverServer::step(coder::Step::Request& req, coder::Step::Response& res) {
+  std::lock_guard<std::mutex> lock(step_mutex_);
+  if (repeats_.answerRepeat(req, &res)) {
+    ROS_WARN_STREAM("xarm/step: step " << req.sequence << " repeated; answered without moving");
+    return true;
+  }
   try {
     const xarm::StepOutcome out = driver_->step(fromMsg(req.action));
     res.ok = out.ok;
@@ -120,6 +125,7 @@ bool XarmDriverServer::step(coder::Step::Request& req, coder::Step::Response& re
     res.state = toMsg(driver_->status());
     ROS_WARN_STREAM("xarm/step refused: " << e.what());
   }
+  repeats_.remember(req, res);
   return true;
 }
 

@@ -323,6 +323,7 @@ bool ArmDriver::emergencyStop(std::string* message) {
 }
 
 bool ArmDriver::clearError(std::string* message) {
+  std::lock_guard<std::mutex> recovery(recovery_mutex_);
   std::string failed;
   auto stage = [&](const char* name, const Request& request) {
     try {
@@ -451,6 +452,13 @@ void ArmDriver::watchdog() {
       // The connection counts as back once the stop went through and the
       // reports flow again; until then the stop is repeated.
       if (now >= next_reconnect) {
+        std::lock_guard<std::mutex> recovery(recovery_mutex_);
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (!connection_lost_) {
+            continue;  // a clearError() meanwhile restored the connection
+          }
+        }
         try {
           client_.call(Commands::setState(StateCommand::kStop));
           if (reports_.age() <= silence) {

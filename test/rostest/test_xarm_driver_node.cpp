@@ -12,6 +12,11 @@
 #include <coder/Step.h>
 #include <coder/Stop.h>
 
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -64,8 +69,9 @@ class States {
   ros::Subscriber sub_;
 };
 
-coder::Step::Response step(float dx, float dy, float dz, float g) {
+coder::Step::Response step(float dx, float dy, float dz, float g, std::uint64_t sequence = 0) {
   coder::Step srv;
+  srv.request.sequence = sequence;
   srv.request.action.dx = dx;
   srv.request.action.dy = dy;
   srv.request.action.dz = dz;
@@ -103,6 +109,20 @@ TEST_F(XarmDriverNode, StepMovesTheArmByTheScaledAction) {
   EXPECT_NEAR(after.position_mm[2] - before.position_mm[2], -20.0F, 0.5F);
   EXPECT_NEAR(res.state.ee_position.x, after.position_mm[0] / 1000.0, 1e-3);
   EXPECT_EQ(res.state.header.frame_id, "link_base");
+}
+
+TEST_F(XarmDriverNode, RepeatedStepSequenceIsAnsweredWithoutMovingAgain) {
+  const auto first = step(1.0F, 0.0F, 0.0F, 0.0F, 77);
+  ASSERT_TRUE(first.ok) << first.message;
+  const auto moves = fake->moveCommands();
+  const auto pose = fake->pose();
+  const auto repeat = step(1.0F, 0.0F, 0.0F, 0.0F, 77);  // a client retrying a lost reply
+  EXPECT_TRUE(repeat.ok);
+  EXPECT_EQ(fake->moveCommands(), moves);
+  EXPECT_NEAR(fake->pose().position_mm[0], pose.position_mm[0], 0.5F);
+  EXPECT_EQ(repeat.state.header.stamp, first.state.header.stamp);
+  ASSERT_TRUE(step(1.0F, 0.0F, 0.0F, 0.0F, 78).ok);  // the next sequence moves
+  EXPECT_GT(fake->moveCommands(), moves);
 }
 
 TEST_F(XarmDriverNode, TargetOutsideTheBoxIsClamped) {
@@ -188,19 +208,50 @@ TEST_F(XarmDriverNode, EmergencyStopIsConfirmed) {
   EXPECT_TRUE(clearError().ok);
 }
 
+// Starts the driver node against the fake's ports, which the kernel chose
+// (a fixed port can be taken by another process's ephemeral one). The node
+// binary sits next to this test's.
+pid_t startDriver() {
+  ros::param::set("/xarm_driver/robot_ip", std::string("127.0.0.1"));
+  ros::param::set("/xarm_driver/command_port", fake->commandPort());
+  ros::param::set("/xarm_driver/report_port", fake->reportPort());
+  ros::param::set("/xarm_driver/speed", 0.5);
+  ros::param::set("/xarm_driver/state_rate", 100.0);
+  char self[4096] = {0};
+  if (::readlink("/proc/self/exe", self, sizeof(self) - 1) <= 0) {
+    return -1;
+  }
+  std::string path = std::string(self).substr(0, std::string(self).rfind('/')) + "/xarm_driver";
+  std::string name_arg = "__name:=xarm_driver";
+  char* args[] = {&path[0], &name_arg[0], nullptr};
+  pid_t pid = -1;
+  if (::posix_spawn(&pid, path.c_str(), nullptr, nullptr, args, environ) != 0) {
+    return -1;
+  }
+  return pid;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   coder::xarm::FakeControllerOptions options;
-  options.command_port = 35502;
-  options.report_port = 35503;
+  options.command_port = 0;
+  options.report_port = 0;
   options.home.position_mm = {400.0F, 0.0F, 150.0F};
   fake = std::make_unique<FakeController>(options);
   ros::init(argc, argv, "test_xarm_driver_node");
   ros::AsyncSpinner spinner(1);
   spinner.start();
+  const pid_t driver = startDriver();
+  if (driver < 0) {
+    std::cerr << "cannot start the xarm_driver node\n";
+    return 1;
+  }
   const int rc = RUN_ALL_TESTS();
+  ::kill(driver, SIGINT);
+  int status = 0;
+  ::waitpid(driver, &status, 0);
   fake.reset();
   return rc;
 }

@@ -74,8 +74,9 @@ coder::Reset::Response reset(const std::string& task, std::int64_t seed) {
   return srv.response;
 }
 
-coder::Step::Response step(float dx, float dy, float dz, float g) {
+coder::Step::Response step(float dx, float dy, float dz, float g, std::uint64_t sequence = 0) {
   coder::Step srv;
+  srv.request.sequence = sequence;
   srv.request.action.dx = dx;
   srv.request.action.dy = dy;
   srv.request.action.dz = dz;
@@ -108,6 +109,19 @@ TEST(XarmSimNode, StepMovesTheArmAndImagesFollowTheStep) {
   EXPECT_GE(shoulder1.header.stamp, s2.state.header.stamp);
   EXPECT_NE(shoulder1.data, shoulder0.data);
   EXPECT_NE(gripper1.data, gripper0.data);
+}
+
+TEST(XarmSimNode, RepeatedStepSequenceIsAnsweredWithoutSteppingAgain) {
+  ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(30)));
+  ASSERT_TRUE(reset("", 5).ok);
+  const auto first = step(1, 0, 0, 1, 901);
+  ASSERT_TRUE(first.ok) << first.message;
+  const auto repeat = step(1, 0, 0, 1, 901);  // a client retrying a lost reply
+  EXPECT_TRUE(repeat.ok);
+  EXPECT_EQ(repeat.state.header.stamp, first.state.header.stamp);
+  EXPECT_DOUBLE_EQ(repeat.state.ee_position.x, first.state.ee_position.x);
+  const auto next = step(1, 0, 0, 1, 902);
+  EXPECT_NEAR(next.state.ee_position.x - first.state.ee_position.x, 0.05, 0.01);
 }
 
 TEST(XarmSimNode, SameSeedGivesIdenticalImages) {

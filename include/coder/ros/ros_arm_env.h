@@ -3,6 +3,9 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 
+#include <coder/Expert.h>
+#include <coder/Reset.h>
+#include <coder/Step.h>
 #include <coder/TeleopCommand.h>
 
 #include <condition_variable>
@@ -11,6 +14,7 @@
 #include <vector>
 
 #include "coder/core/env.h"
+#include "coder/ros/service_link.h"
 
 namespace coder {
 namespace bridge {
@@ -61,6 +65,13 @@ class RosArmEnv : public core::Env {
   int image_size_;
   double image_timeout_;
   int steps_ = 0;
+  // A call that fails is retried for this long (the arm's node restarting).
+  static constexpr double kRetryS = 30.0;  // [s]
+  ServiceLink<coder::Reset> reset_link_{"xarm/reset", kRetryS};
+  ServiceLink<coder::Step> step_link_{"xarm/step", kRetryS};
+  ServiceLink<coder::Expert> expert_link_{"xarm/expert", kRetryS};
+  std::uint64_t step_sequence_;  // of the last step; starts random so that a restarted actor's
+                                 // first step cannot look like a repeat of its predecessor's
   std::mutex mutex_;
   std::condition_variable images_changed_;
   sensor_msgs::Image::ConstPtr latest_[2];

@@ -2,10 +2,15 @@
 
 #include <ros/ros.h>
 
+#include <coder/Insert.h>
+#include <coder/Sample.h>
+#include <coder/Stats.h>
+
 #include <string>
 #include <vector>
 
 #include "coder/core/transition_store.h"
+#include "coder/ros/service_link.h"
 
 namespace coder {
 namespace bridge {
@@ -14,13 +19,18 @@ namespace bridge {
 /// @throws Error after `timeout_s` or when ROS shuts down.
 void waitForNamedServices(const std::vector<std::string>& names, double timeout_s);
 
-/// The replay_buffer node as the loop's TransitionStore. insert() retries
-/// (with backoff, saying so) until the node acknowledges, so a restarted
-/// replay buffer loses nothing an actor produced; an invalid transition is
-/// an error, not a retry.
+/// The replay_buffer node as the loop's TransitionStore, over persistent
+/// service connections. Every call retries (with backoff, saying so) until
+/// the node answers, so a restarted replay buffer loses nothing an actor
+/// produced and stalls a learner instead of stopping it; an invalid
+/// transition is an error, not a retry.
 class RosReplayStore : public core::TransitionStore {
  public:
-  explicit RosReplayStore(double retry_limit_s = 600.0) : retry_limit_s_(retry_limit_s) {}
+  /// @param retry_limit_s [s] how long a call is retried before it throws Error
+  explicit RosReplayStore(double retry_limit_s = 600.0)
+      : insert_("replay/insert", retry_limit_s),
+        sample_("replay/sample", retry_limit_s),
+        stats_("replay/stats", retry_limit_s) {}
 
   /// Blocks until the replay_buffer node's services are up (logging while it
   /// waits). @throws Error after `timeout_s`.
@@ -36,7 +46,11 @@ class RosReplayStore : public core::TransitionStore {
   std::uint64_t insertedTotal() const;
 
  private:
-  double retry_limit_s_;
+  coder::ReplayStats stats() const;
+
+  ServiceLink<coder::Insert> insert_;
+  mutable ServiceLink<coder::Sample> sample_;
+  mutable ServiceLink<coder::Stats> stats_;
 };
 
 }  // namespace bridge

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <string>
 
+#include "coder/ros/step_replay_guard.h"
 #include "coder/sim/xarm_sim.h"
 
 namespace coder {
@@ -46,6 +47,7 @@ class SimArmServer {
   std::int64_t next_seed_ = 0;
   std::unique_ptr<sim::XarmSim> sim_;
   bool stopped_ = false;
+  StepReplayGuard repeats_;
   std::mutex mutex_;
   ros::Publisher state_pub_, joints_pub_, success_pub_, markers_pub_;
   ros::Publisher shoulder_pub_, shoulder_info_pub_, gripper_pub_, gripper_info_pub_;

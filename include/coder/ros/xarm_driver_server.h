@@ -8,8 +8,10 @@
 #include <coder/Stop.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 
+#include "coder/ros/step_replay_guard.h"
 #include "coder/xarm/arm_driver.h"
 
 namespace coder {
@@ -37,6 +39,8 @@ class XarmDriverServer {
 
   std::unique_ptr<xarm::ArmDriver> driver_;
   std::string last_fault_;
+  std::mutex step_mutex_;  // steps one at a time (xarm/stop is not serialised with them)
+  StepReplayGuard repeats_;
   ros::Publisher state_pub_, joints_pub_;
   ros::ServiceServer step_srv_, reset_srv_, stop_srv_, clear_srv_;
   ros::WallTimer timer_;

@@ -102,6 +102,9 @@ class ArmDriver {
   std::atomic<bool> running_{false};
   std::thread watchdog_thread_;
   mutable std::mutex mutex_;
+  // Held by clearError() and by the watchdog while it restores a lost
+  // connection, so that a stop the watchdog sends cannot land after a clear.
+  std::mutex recovery_mutex_;
   // Guarded by mutex_.
   bool stopped_ = false;
   bool connection_lost_ = false;
