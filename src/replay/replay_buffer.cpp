@@ -12,7 +12,11 @@ namespace replay {
 
 namespace {
 
+// A record holds obs and next_obs, or, continuing the previous record of its
+// episode in the same segment, only next_obs (its obs is that record's
+// next_obs): consecutive steps share a frame on disk as in memory.
 constexpr std::uint8_t kTransitionRecord = 1;
+constexpr std::uint8_t kContinuingRecord = 2;  // from format version 2
 constexpr std::size_t kFixedBytes = 36;
 constexpr std::uint8_t kDone = 1, kTerminal = 2, kDemo = 4;
 
@@ -30,10 +34,13 @@ T get(const std::uint8_t* p) {
 
 }  // namespace
 
-std::string ReplayBuffer::encode(const core::Transition& t) {
+namespace {
+
+// The fixed fields of a record (everything but the images).
+std::string recordHead(const core::Transition& t, std::uint8_t type) {
   std::string out;
-  out.reserve(kFixedBytes + 2 * t.imageBytes());
-  put<std::uint8_t>(&out, kTransitionRecord);
+  out.reserve(kFixedBytes);
+  put<std::uint8_t>(&out, type);
   put<std::uint8_t>(&out,
                     static_cast<std::uint8_t>((t.done ? kDone : 0) | (t.terminal ? kTerminal : 0) |
                                               (t.is_demo ? kDemo : 0)));
@@ -46,16 +53,24 @@ std::string ReplayBuffer::encode(const core::Transition& t) {
   for (float a : t.action.toArray()) {
     put<float>(&out, a);
   }
+  return out;
+}
+
+}  // namespace
+
+std::string ReplayBuffer::encode(const core::Transition& t) {
+  std::string out = recordHead(t, kTransitionRecord);
   out.append(reinterpret_cast<const char*>(t.obs.data()), t.obs.size());
   out.append(reinterpret_cast<const char*>(t.next_obs.data()), t.next_obs.size());
   return out;
 }
 
-core::Transition ReplayBuffer::decode(const std::uint8_t* data, std::size_t size) {
-  if (size < kFixedBytes || data[0] != kTransitionRecord) {
+core::Transition ReplayBuffer::decode(const std::uint8_t* data, std::size_t size, bool* continues) {
+  if (size < kFixedBytes || (data[0] != kTransitionRecord && data[0] != kContinuingRecord)) {
     throw StorageError("replay record: not a transition record (" + std::to_string(size) +
                        " bytes)");
   }
+  *continues = data[0] == kContinuingRecord;
   core::Transition t;
   const std::uint8_t flags = data[1];
   t.done = (flags & kDone) != 0;
@@ -70,12 +85,17 @@ core::Transition ReplayBuffer::decode(const std::uint8_t* data, std::size_t size
   t.action = {get<float>(data + 20), get<float>(data + 24), get<float>(data + 28),
               get<float>(data + 32)};
   const std::size_t bytes = t.imageBytes();
-  if (size != kFixedBytes + 2 * bytes) {
+  const std::size_t expected = kFixedBytes + (*continues ? 1 : 2) * bytes;
+  if (size != expected) {
     throw StorageError("replay record: " + std::to_string(size) + " bytes, expected " +
-                       std::to_string(kFixedBytes + 2 * bytes) + " for its image size");
+                       std::to_string(expected) + " for its image size");
   }
-  t.obs.assign(data + kFixedBytes, data + kFixedBytes + bytes);
-  t.next_obs.assign(data + kFixedBytes + bytes, data + size);
+  const std::uint8_t* images = data + kFixedBytes;
+  if (!*continues) {
+    t.obs.assign(images, images + bytes);
+    images += bytes;
+  }
+  t.next_obs.assign(images, images + bytes);
   return t;
 }
 
@@ -90,29 +110,49 @@ ReplayBuffer::ReplayBuffer(ReplayOptions options)
     throw InvalidInput("replay demo_fraction: " + std::to_string(options_.demo_fraction) +
                        " is outside [0, 1]");
   }
-  auto visit = [this](std::uint64_t segment, const std::uint8_t* payload, std::size_t size) {
-    add(decode(payload, size), segment);
+  auto visitor = [this](const std::string& log) {
+    return [this, log](std::uint64_t segment, std::uint32_t, const std::uint8_t* payload,
+                       std::size_t size) {
+      bool continues = false;
+      core::Transition t = decode(payload, size, &continues);
+      if (!continues) {
+        add(std::move(t), segment);
+        return;
+      }
+      const auto open = open_frames_.find({t.is_demo, t.episode_id});
+      if (t.step == 0 || open == open_frames_.end() || open->second.step + 1 != t.step ||
+          open->second.segment != segment) {
+        throw StorageError(log + " segment " + std::to_string(segment) +
+                           ": the record of episode " + std::to_string(t.episode_id) + " step " +
+                           std::to_string(t.step) +
+                           " continues a step that is not before it in the segment; the log is "
+                           "corrupt");
+      }
+      add(std::move(t), segment, open->second.frame);
+    };
   };
-  demo_log_.open(visit, &report_);
-  online_log_.open(visit, &report_);
+  demo_log_.open(visitor(demo_log_.segmentPath(0)), &report_);
+  online_log_.open(visitor(online_log_.segmentPath(0)), &report_);
   evict();
 }
 
-void ReplayBuffer::add(const core::Transition& t, std::uint64_t segment) {
+void ReplayBuffer::add(core::Transition t, std::uint64_t segment, Frame shared_obs) {
   Entry e;
-  const auto key = std::make_pair(t.is_demo, t.episode_id);
+  const EpisodeKey key{t.is_demo, t.episode_id};
   const auto open = open_frames_.find(key);
-  if (t.step > 0 && open != open_frames_.end() && open->second.first + 1 == t.step &&
-      *open->second.second == t.obs) {
-    e.obs = open->second.second;
+  if (shared_obs) {
+    e.obs = std::move(shared_obs);
+  } else if (t.step > 0 && open != open_frames_.end() && open->second.step + 1 == t.step &&
+             *open->second.frame == t.obs) {
+    e.obs = open->second.frame;
   } else {
-    e.obs = std::make_shared<const std::vector<std::uint8_t>>(t.obs);
+    e.obs = std::make_shared<const std::vector<std::uint8_t>>(std::move(t.obs));
   }
-  e.next_obs = std::make_shared<const std::vector<std::uint8_t>>(t.next_obs);
+  e.next_obs = std::make_shared<const std::vector<std::uint8_t>>(std::move(t.next_obs));
   if (t.done) {
     open_frames_.erase(key);
   } else {
-    open_frames_[key] = {t.step, e.next_obs};
+    open_frames_[key] = {t.step, e.next_obs, segment};
   }
   e.action = t.action;
   e.reward = t.reward;
@@ -170,7 +210,59 @@ void ReplayBuffer::evict() {
   }
 }
 
+std::uint64_t ReplayBuffer::appendRecords(const std::vector<core::Transition>& transitions,
+                                          bool demos, SegmentLog* log) {
+  std::vector<std::string> heads;
+  std::vector<SegmentLog::Record> records;
+  // `across`: records may continue records of earlier appends. That is
+  // allowed only when this append stays in their segment (a segment is read,
+  // and deleted, whole). @return the bytes of the append.
+  auto build = [&](bool across) {
+    heads.clear();
+    records.clear();
+    heads.reserve(transitions.size());  // records point into heads
+    std::size_t bytes = 0;
+    std::map<EpisodeKey, const core::Transition*> previous_here;  // within this append
+    for (const auto& t : transitions) {
+      if (t.is_demo != demos) {
+        continue;
+      }
+      const EpisodeKey key{t.is_demo, t.episode_id};
+      bool continues = false;
+      if (t.step > 0) {
+        const auto here = previous_here.find(key);
+        if (here != previous_here.end()) {
+          const core::Transition* p = here->second;
+          continues = !p->done && p->step + 1 == t.step && p->next_obs == t.obs;
+        } else if (across) {
+          const auto open = open_frames_.find(key);
+          continues = open != open_frames_.end() && open->second.step + 1 == t.step &&
+                      open->second.segment == log->currentSegment() && *open->second.frame == t.obs;
+        }
+      }
+      previous_here[key] = &t;
+      heads.push_back(recordHead(t, continues ? kContinuingRecord : kTransitionRecord));
+      SegmentLog::Record r{{heads.back().data(), heads.back().size()}};
+      if (!continues) {
+        r.push_back({t.obs.data(), t.obs.size()});
+      }
+      r.push_back({t.next_obs.data(), t.next_obs.size()});
+      bytes += SegmentLog::kRecordHeaderSize + kFixedBytes + (continues ? 1 : 2) * t.obs.size();
+      records.push_back(std::move(r));
+    }
+    return bytes;
+  };
+  if (!log->fitsInCurrentSegment(build(true))) {
+    build(false);  // the append starts a new segment
+  }
+  return records.empty() ? 0 : log->append(records);
+}
+
 std::size_t ReplayBuffer::insert(const std::vector<core::Transition>& transitions) {
+  return insert(std::vector<core::Transition>(transitions));
+}
+
+std::size_t ReplayBuffer::insert(std::vector<core::Transition>&& transitions) {
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     try {
       transitions[i].validate(options_.channels, options_.height, options_.width);
@@ -179,18 +271,13 @@ std::size_t ReplayBuffer::insert(const std::vector<core::Transition>& transition
                          "; nothing was stored");
     }
   }
-  std::vector<std::string> demo_records;
-  std::vector<std::string> online_records;
-  for (const auto& t : transitions) {
-    (t.is_demo ? demo_records : online_records).push_back(encode(t));
-  }
   std::lock_guard<std::mutex> write_lock(write_mutex_);
-  const std::uint64_t demo_segment = demo_records.empty() ? 0 : demo_log_.append(demo_records);
-  const std::uint64_t online_segment =
-      online_records.empty() ? 0 : online_log_.append(online_records);
+  const std::uint64_t demo_segment = appendRecords(transitions, true, &demo_log_);
+  const std::uint64_t online_segment = appendRecords(transitions, false, &online_log_);
   std::unique_lock<std::shared_mutex> lock(mutex_);
-  for (const auto& t : transitions) {
-    add(t, t.is_demo ? demo_segment : online_segment);
+  for (auto& t : transitions) {
+    const std::uint64_t segment = t.is_demo ? demo_segment : online_segment;
+    add(std::move(t), segment);
   }
   inserted_total_ += transitions.size();
   evict();

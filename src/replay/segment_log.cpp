@@ -2,7 +2,9 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,6 +49,30 @@ std::uint32_t readU32(const std::uint8_t* p) {
 
 void putU32(std::string* out, std::uint32_t v) {
   out->append(reinterpret_cast<const char*>(&v), 4);
+}
+
+// Writes all of `pieces`, resuming after partial writes.
+void writevAll(int fd, const std::string& path, std::vector<iovec> pieces) {
+  std::size_t first = 0;
+  while (first < pieces.size()) {
+    const int count = static_cast<int>(std::min<std::size_t>(pieces.size() - first, IOV_MAX));
+    ssize_t n = ::writev(fd, pieces.data() + first, count);
+    if (n < 0) {
+      if (errno == EINTR) {
+        continue;
+      }
+      ioFail(path, "write failed");
+    }
+    while (n > 0 && first < pieces.size()) {
+      const auto taken = std::min<std::size_t>(static_cast<std::size_t>(n), pieces[first].iov_len);
+      pieces[first].iov_base = static_cast<char*>(pieces[first].iov_base) + taken;
+      pieces[first].iov_len -= taken;
+      n -= static_cast<ssize_t>(taken);
+      if (pieces[first].iov_len == 0) {
+        ++first;
+      }
+    }
+  }
 }
 
 void syncDirectory(const std::string& directory) {
@@ -110,6 +136,7 @@ std::vector<std::uint64_t> SegmentLog::listSegments() const {
 
 void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
   const std::vector<std::uint64_t> segments = listSegments();
+  std::uint32_t newest_version = kVersion;
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const bool newest = s + 1 == segments.size();
     const std::string path = segmentPath(segments[s]);
@@ -120,6 +147,8 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
     const std::vector<std::uint8_t> data((std::istreambuf_iterator<char>(in)),
                                          std::istreambuf_iterator<char>());
     std::size_t keep = data.size();
+    std::uint32_t version = kVersion;
+    newest_version = kVersion;
     auto torn = [&](std::size_t offset, const std::string& why) {
       if (!newest) {
         throw StorageError(path + ": " + why + " at offset " + std::to_string(offset) +
@@ -136,10 +165,11 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
       if (std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) {
         throw StorageError(path + ": not a coder replay segment (bad magic at offset 0)");
       }
-      const std::uint32_t version = readU32(data.data() + 8);
-      if (version != kVersion) {
+      version = readU32(data.data() + 8);
+      if (version < kOldestVersion || version > kVersion) {
         throw StorageError(path + ": replay format version " + std::to_string(version) +
-                           ", this build reads version " + std::to_string(kVersion));
+                           ", this build reads versions " + std::to_string(kOldestVersion) +
+                           " to " + std::to_string(kVersion));
       }
       std::size_t offset = kHeaderSize;
       while (offset < data.size()) {
@@ -163,7 +193,7 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
           throw StorageError(path + ": checksum mismatch in the record at offset " +
                              std::to_string(offset) + "; the log is corrupt");
         }
-        visit(segments[s], payload, length);
+        visit(segments[s], version, payload, length);
         offset += kRecordHeaderSize + length;
       }
     }
@@ -174,6 +204,7 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
     }
     sizes_.emplace_back(segments[s], keep);
     disk_bytes_ += keep;
+    newest_version = version;
   }
   if (segments.empty()) {
     startSegment(1);
@@ -181,6 +212,10 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
   }
   current_ = segments.back();
   current_bytes_ = sizes_.back().second;
+  if (newest_version != kVersion && current_bytes_ >= kHeaderSize) {
+    startSegment(current_ + 1);  // records of this version never go into an older segment
+    return;
+  }
   fd_ = ::open(segmentPath(current_).c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0) {
     ioFail(segmentPath(current_), "cannot open for appending");
@@ -220,27 +255,44 @@ void SegmentLog::startSegment(std::uint64_t segment) {
   sizes_.emplace_back(segment, kHeaderSize);
 }
 
-std::uint64_t SegmentLog::append(const std::vector<std::string>& payloads) {
-  std::string buffer;
-  for (const auto& p : payloads) {
-    if (p.size() > kMaxRecordBytes) {
-      throw StorageError("replay record of " + std::to_string(p.size()) +
+std::uint64_t SegmentLog::append(const std::vector<Record>& records) {
+  std::string headers;  // every record's length and checksum, pointed into below
+  headers.reserve(kRecordHeaderSize * records.size());
+  std::size_t bytes = 0;
+  for (const auto& record : records) {
+    std::size_t size = 0;
+    std::uint32_t crc = 0;
+    for (const auto& piece : record) {
+      size += piece.size;
+      crc = crc32c(piece.data, piece.size, crc);
+    }
+    if (size > kMaxRecordBytes) {
+      throw StorageError("replay record of " + std::to_string(size) +
                          " bytes exceeds the limit of " + std::to_string(kMaxRecordBytes));
     }
-    putU32(&buffer, static_cast<std::uint32_t>(p.size()));
-    putU32(&buffer, crc32c(p.data(), p.size()));
-    buffer += p;
+    putU32(&headers, static_cast<std::uint32_t>(size));
+    putU32(&headers, crc);
+    bytes += kRecordHeaderSize + size;
   }
-  if (current_bytes_ > kHeaderSize && current_bytes_ + buffer.size() > segment_bytes_) {
+  std::vector<iovec> pieces;
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    pieces.push_back({&headers[r * kRecordHeaderSize], kRecordHeaderSize});
+    for (const auto& piece : records[r]) {
+      if (piece.size > 0) {
+        pieces.push_back({const_cast<void*>(piece.data), piece.size});
+      }
+    }
+  }
+  if (!fitsInCurrentSegment(bytes)) {
     startSegment(current_ + 1);
   }
   const std::string path = segmentPath(current_);
-  writeAll(fd_, path, buffer.data(), buffer.size());
+  writevAll(fd_, path, std::move(pieces));
   if (::fdatasync(fd_) != 0) {
     ioFail(path, "fdatasync failed");
   }
-  current_bytes_ += buffer.size();
-  disk_bytes_ += buffer.size();
+  current_bytes_ += bytes;
+  disk_bytes_ += bytes;
   sizes_.back().second = current_bytes_;
   return current_;
 }

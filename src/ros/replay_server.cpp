@@ -65,7 +65,7 @@ bool ReplayServer::insert(coder::Insert::Request& req, coder::Insert::Response& 
                            "; nothing was stored");
       }
     }
-    res.stored = buffer_->insert(transitions);
+    res.stored = buffer_->insert(std::move(transitions));
     res.ok = true;
   } catch (const Error& e) {
     res.ok = false;
@@ -109,7 +109,7 @@ void ReplayServer::onDemo(const coder::Transition::ConstPtr& msg) {
     if (!t.is_demo) {
       throw InvalidInput("transition on replay/demo_transitions is not flagged is_demo");
     }
-    buffer_->insert({t});
+    buffer_->insert(std::vector<core::Transition>{std::move(t)});
   } catch (const Error& e) {
     ROS_ERROR_STREAM("replay/demo_transitions: dropped episode " << msg->episode_id << " step "
                                                                  << msg->step << ": " << e.what());

@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   const int singles = 500;
   auto t = Clock::now();
   for (int i = 0; i < singles; ++i) {
-    buffer.insert({source.next()});
+    buffer.insert(std::vector<coder::core::Transition>{source.next()});
   }
   std::printf("durable inserts, one per call: %.0f /s\n", singles / since(t));
 
@@ -110,11 +110,12 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 50; ++i) {
       batch.push_back(source.next());
     }
+    const std::size_t n = batch.size();
     t = Clock::now();
-    buffer.insert(batch);
+    buffer.insert(std::move(batch));  // as the replay_buffer node does with a request
     batch_time += since(t);
-    batched += batch.size();
-    inserted += batch.size();
+    batched += n;
+    inserted += n;
   }
   std::printf("durable inserts, batches of 50: %.0f /s (%zu transitions)\n", batched / batch_time,
               batched);

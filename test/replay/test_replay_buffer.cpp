@@ -5,12 +5,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <random>
 #include <string>
 
 #include "coder/core/error.h"
+#include "coder/replay/crc32c.h"
 #include "coder/replay/replay_buffer.h"
 
 namespace coder {
@@ -35,6 +37,50 @@ core::Transition makeTransition(std::uint32_t episode, std::uint32_t step, bool 
   t.episode_id = episode;
   t.step = step;
   return t;
+}
+
+// Step `step` of an episode of `length` whose frames chain (next_obs of step
+// s is the obs of step s + 1), each frame distinct.
+core::Transition chainedStep(std::uint32_t episode, std::uint32_t step, bool demo,
+                             std::uint32_t length = 5) {
+  core::Transition t = makeTransition(episode, step, demo);
+  auto frame = [&](std::uint32_t s) {
+    std::vector<std::uint8_t> f(t.imageBytes(), static_cast<std::uint8_t>(episode * 31 + s * 7));
+    f[0] = static_cast<std::uint8_t>(episode);
+    f[1] = static_cast<std::uint8_t>(s);
+    f[2] = static_cast<std::uint8_t>(episode >> 8);
+    return f;
+  };
+  t.obs = frame(step);
+  t.next_obs = frame(step + 1);
+  t.done = t.terminal = step + 1 == length;
+  return t;
+}
+
+// A segment file written by hand: header of `version`, then the payloads.
+void writeSegment(const std::string& path, std::uint32_t version,
+                  const std::vector<std::string>& payloads) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write("CODERRB\0", 8);
+  const std::uint32_t reserved = 0;
+  out.write(reinterpret_cast<const char*>(&version), 4);
+  out.write(reinterpret_cast<const char*>(&reserved), 4);
+  for (const auto& p : payloads) {
+    const auto length = static_cast<std::uint32_t>(p.size());
+    const std::uint32_t crc = crc32c(p.data(), p.size());
+    out.write(reinterpret_cast<const char*>(&length), 4);
+    out.write(reinterpret_cast<const char*>(&crc), 4);
+    out.write(p.data(), static_cast<std::streamsize>(p.size()));
+  }
+}
+
+std::uint32_t segmentVersion(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[12] = {0};
+  in.read(header, sizeof(header));
+  std::uint32_t version = 0;
+  std::memcpy(&version, header + 8, 4);
+  return version;
 }
 
 class ReplayBufferTest : public ::testing::Test {
@@ -159,6 +205,101 @@ TEST_F(ReplayBufferTest, ConsecutiveStepsShareOneFrameAndReadBackExactly) {
   }
 }
 
+TEST_F(ReplayBufferTest, ContinuingStepsStoreOneFrameOnDiskAndReloadExactly) {
+  std::vector<core::Transition> episode;
+  for (std::uint32_t s = 0; s < 30; ++s) {
+    episode.push_back(chainedStep(1, s, true, 30));
+  }
+  std::uint64_t disk = 0;
+  {
+    ReplayBuffer buffer(options());
+    for (std::uint32_t s = 0; s < 15; ++s) {
+      buffer.insert({episode[s]});  // continuing the previous append
+    }
+    buffer.insert(std::vector<core::Transition>(episode.begin() + 15, episode.end()));
+    disk = buffer.counts().disk_bytes;
+  }
+  const std::size_t full = SegmentLog::kRecordHeaderSize + ReplayBuffer::encode(episode[0]).size();
+  const std::size_t image = episode[0].imageBytes();
+  // One full record, 29 without their obs, two segment headers (demo, online).
+  EXPECT_EQ(disk, 2 * SegmentLog::kHeaderSize + full + 29 * (full - image));
+  ReplayBuffer reloaded(options());
+  EXPECT_TRUE(reloaded.recoveryReport().empty());
+  EXPECT_EQ(reloaded.distinctFrames(), 31U);
+  const auto back = reloaded.demos();
+  ASSERT_EQ(back.size(), episode.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(ReplayBuffer::encode(back[i]), ReplayBuffer::encode(episode[i])) << i;
+  }
+}
+
+TEST_F(ReplayBufferTest, EpisodesSpanningSegmentsAndEvictionReloadExactly) {
+  // 16 kB segments hold about 38 continuing records: every episode spans
+  // segments, and eviction deletes segments that episodes continue from.
+  std::vector<core::Transition> demos;
+  {
+    ReplayBuffer buffer(options(130));
+    for (std::uint32_t s = 0; s < 60; ++s) {
+      demos.push_back(chainedStep(1, s, true, 60));
+      buffer.insert({demos.back()});
+    }
+    for (std::uint32_t i = 0; i < 200; ++i) {
+      buffer.insert({chainedStep(10 + i / 50, i % 50, false, 50)});
+    }
+    EXPECT_EQ(buffer.counts().online_transitions, 70U);
+  }
+  ReplayBuffer reloaded(options(130));
+  EXPECT_TRUE(reloaded.recoveryReport().empty());
+  EXPECT_EQ(reloaded.counts().online_transitions, 70U);
+  const auto back = reloaded.demos();
+  ASSERT_EQ(back.size(), demos.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(ReplayBuffer::encode(back[i]), ReplayBuffer::encode(demos[i])) << i;
+  }
+  std::mt19937_64 rng(5);
+  const core::Batch b = reloaded.sample(256, 0.0, &rng);
+  const std::size_t bytes = b.imageBytes();
+  for (int i = 0; i < b.size; ++i) {  // every next_obs is the frame after its obs
+    EXPECT_EQ(b.next_obs[i * bytes + 1], static_cast<std::uint8_t>(b.obs[i * bytes + 1] + 1));
+    EXPECT_EQ(b.next_obs[i * bytes], b.obs[i * bytes]);
+  }
+}
+
+TEST_F(ReplayBufferTest, VersionOneSegmentsAreReadAndNewRecordsGoToANewSegment) {
+  const std::string old_segment = dir_ + "/online-000001.log";
+  writeSegment(old_segment, 1,
+               {ReplayBuffer::encode(chainedStep(3, 0, false)),
+                ReplayBuffer::encode(chainedStep(3, 1, false))});
+  {
+    ReplayBuffer buffer(options());
+    EXPECT_EQ(buffer.counts().online_transitions, 2U);
+    buffer.insert({chainedStep(3, 2, false)});
+  }
+  EXPECT_EQ(segmentVersion(old_segment), 1U);
+  EXPECT_EQ(segmentVersion(dir_ + "/online-000002.log"), SegmentLog::kVersion);
+  ReplayBuffer reloaded(options());
+  EXPECT_EQ(reloaded.counts().online_transitions, 3U);
+  EXPECT_EQ(reloaded.counts().online_episodes, 1U);
+}
+
+TEST_F(ReplayBufferTest, ContinuationWithoutItsPreviousStepIsCorruption) {
+  const core::Transition t = chainedStep(4, 3, true);
+  std::string record = ReplayBuffer::encode(t);
+  record[0] = 2;  // a continuing record: no obs
+  record.erase(36, t.imageBytes());
+  const std::string path = dir_ + "/demo-000001.log";
+  writeSegment(path, 2, {record, ReplayBuffer::encode(chainedStep(4, 4, true))});
+  try {
+    ReplayBuffer buffer(options());
+    FAIL() << "a continuation of nothing was accepted";
+  } catch (const StorageError& e) {
+    EXPECT_NE(std::string(e.what()).find("episode 4 step 3 continues a step that is not before it"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir_ + "/demo-"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ReplayBufferTest, EveryAcknowledgedInsertSurvivesSigkill) {
   int pipe_fds[2];
   ASSERT_EQ(pipe(pipe_fds), 0);
@@ -168,7 +309,7 @@ TEST_F(ReplayBufferTest, EveryAcknowledgedInsertSurvivesSigkill) {
     close(pipe_fds[0]);
     ReplayBuffer buffer(options(100000));
     for (std::uint32_t i = 0;; ++i) {
-      buffer.insert({makeTransition(i / 5, i % 5, i % 7 == 0)});
+      buffer.insert({chainedStep(i / 5, i % 5, i % 7 == 0)});
       // Acknowledge only after insert() returned.
       if (write(pipe_fds[1], &i, sizeof(i)) != sizeof(i)) {
         _exit(1);
@@ -208,7 +349,7 @@ TEST_F(ReplayBufferTest, EveryAcknowledgedInsertSurvivesSigkill) {
   for (std::size_t d = 0; d < demos.size(); ++d) {
     const std::uint32_t i = static_cast<std::uint32_t>(7 * d);
     EXPECT_EQ(ReplayBuffer::encode(demos[d]),
-              ReplayBuffer::encode(makeTransition(i / 5, i % 5, true)));
+              ReplayBuffer::encode(chainedStep(i / 5, i % 5, true)));
   }
   std::mt19937_64 srng(1);
   const core::Batch b = recovered.sample(256, 0.0, &srng);
@@ -287,8 +428,9 @@ TEST_F(ReplayBufferTest, OtherFormatVersionIsRejected) {
     ReplayBuffer buffer(options());
     FAIL();
   } catch (const StorageError& e) {
-    EXPECT_NE(std::string(e.what()).find("replay format version 7, this build reads version 1"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("replay format version 7, this build reads versions 1 to 2"),
+        std::string::npos)
         << e.what();
   }
 }

@@ -53,6 +53,8 @@ class ReplayBuffer : public core::TransitionStore {
   /// then stores all durably. @return the number stored.
   /// @throws InvalidInput naming the index and field of the first bad one.
   std::size_t insert(const std::vector<core::Transition>& transitions) override;
+  /// As above, keeping the transitions' image buffers instead of copying them.
+  std::size_t insert(std::vector<core::Transition>&& transitions);
 
   /// Uniform sample with replacement; `demo_fraction` < 0 uses the configured
   /// share (0 = uniform over everything). @throws InvalidInput when empty.
@@ -75,9 +77,12 @@ class ReplayBuffer : public core::TransitionStore {
   /// The stored demo transitions in insertion order (for export).
   std::vector<core::Transition> demos() const;
 
-  /// Encodes / decodes one transition as a log record payload.
+  /// Encodes one transition as a self-contained log record payload.
   static std::string encode(const core::Transition& t);
-  static core::Transition decode(const std::uint8_t* data, std::size_t size);
+  /// Decodes a record payload. A record that continues its episode's
+  /// previous record (`*continues` set) carries no obs: it is that record's
+  /// next_obs. @throws StorageError for a payload that is no transition.
+  static core::Transition decode(const std::uint8_t* data, std::size_t size, bool* continues);
 
  private:
   using Frame = std::shared_ptr<const std::vector<std::uint8_t>>;
@@ -98,7 +103,22 @@ class ReplayBuffer : public core::TransitionStore {
     std::uint64_t segment = 0;
   };
 
-  void add(const core::Transition& t, std::uint64_t segment);
+  // Previous frame of an episode still open: the last stored next_obs of
+  // (is_demo, episode_id), at `step`, stored in `segment`.
+  struct OpenFrame {
+    std::uint32_t step = 0;
+    Frame frame;
+    std::uint64_t segment = 0;
+  };
+  using EpisodeKey = std::pair<bool, std::uint32_t>;
+
+  /// `shared_obs`: the frame t.obs is known to equal (no comparison).
+  void add(core::Transition t, std::uint64_t segment, Frame shared_obs = nullptr);
+  // Writes the demo (or online) transitions of `transitions` to `log` in one
+  // durable append; returns the segment (0 when there were none). Needs
+  // write_mutex_.
+  std::uint64_t appendRecords(const std::vector<core::Transition>& transitions, bool demos,
+                              SegmentLog* log);
   void evict();
   void appendTo(core::Batch* batch, const Entry& e) const;
   core::Transition toTransition(const Entry& e) const;
@@ -115,8 +135,9 @@ class ReplayBuffer : public core::TransitionStore {
   std::map<std::uint64_t, std::size_t> online_segment_live_;  // segment -> live entries
   std::map<std::uint32_t, std::size_t> demo_episodes_;
   std::map<std::uint32_t, std::size_t> online_episodes_;
-  // Last next_obs per (is_demo, episode) still open, for frame sharing.
-  std::map<std::pair<bool, std::uint32_t>, std::pair<std::uint32_t, Frame>> open_frames_;
+  // Per episode still open, for frame sharing in memory and on disk. Changed
+  // only under both locks, so a holder of write_mutex_ may read it.
+  std::map<EpisodeKey, OpenFrame> open_frames_;
   std::uint64_t inserted_total_ = 0;
 };
 

@@ -22,17 +22,28 @@ class StorageError : public Error {
 ///
 /// File: 16-byte header (magic "CODERRB", version u32, reserved u32), then
 /// records of u32 payload length, u32 CRC-32C of the payload, payload
-/// (little-endian). append() returns only after fdatasync.
+/// (little-endian). append() returns only after fdatasync. Segments of older
+/// versions down to kOldestVersion are read; new records always go into a
+/// segment of kVersion.
 class SegmentLog {
  public:
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
+  static constexpr std::uint32_t kOldestVersion = 1;
   static constexpr std::size_t kHeaderSize = 16;
   static constexpr std::size_t kRecordHeaderSize = 8;
   static constexpr std::uint32_t kMaxRecordBytes = 64U << 20;
 
-  /// Called for every intact record during open(), oldest first.
-  using Visitor =
-      std::function<void(std::uint64_t segment, const std::uint8_t* payload, std::size_t size)>;
+  /// Called for every intact record during open(), oldest first, with the
+  /// version of the segment it is in.
+  using Visitor = std::function<void(std::uint64_t segment, std::uint32_t version,
+                                     const std::uint8_t* payload, std::size_t size)>;
+
+  /// One record's payload as pieces written back to back (no copy into one buffer).
+  struct Piece {
+    const void* data;
+    std::size_t size;
+  };
+  using Record = std::vector<Piece>;
 
   /// Creates the directory if needed. Nothing is read until open().
   SegmentLog(std::string directory, std::string prefix, std::size_t segment_bytes);
@@ -48,7 +59,13 @@ class SegmentLog {
 
   /// Appends records durably; all land in one segment (a new one is started
   /// first when the current one is full). @return that segment's number.
-  std::uint64_t append(const std::vector<std::string>& payloads);
+  std::uint64_t append(const std::vector<Record>& records);
+
+  /// Whether an append of `bytes` (record headers included) lands in the
+  /// current segment rather than starting a new one.
+  bool fitsInCurrentSegment(std::size_t bytes) const {
+    return current_bytes_ <= kHeaderSize || current_bytes_ + bytes <= segment_bytes_;
+  }
 
   /// Deletes a segment that is not the one being written.
   void removeSegment(std::uint64_t segment);
