@@ -11,6 +11,10 @@ CoderConfig CoderConfig::load(const std::string& path) { return parse(YamlReader
 CoderConfig CoderConfig::parse(const YamlReader& reader) {
   CoderConfig c;
   reader.readEnum("device", &c.device, {"cpu", "cuda"});
+  reader.readEnum("precision", &c.precision, {"fp32", "bf16"});
+  if (c.precision == "bf16" && c.device != "cpu") {
+    throw ConfigError(reader.describe("precision") + ": bf16 is implemented for device cpu only");
+  }
   reader.read("seed", &c.seed, 0, 1 << 30);
   reader.read("threads", &c.threads, 1, 256);
 

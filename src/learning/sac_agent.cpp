@@ -1,6 +1,7 @@
 #include "coder/learning/sac_agent.h"
 
 #include <ATen/Context.h>
+#include <ATen/autocast_mode.h>
 #include <torch/autograd.h>
 #include <torch/nn/functional/loss.h>
 #include <torch/optim/adam.h>
@@ -41,6 +42,28 @@ void requireFinite(const torch::Tensor& value, const std::string& what) {
     throw InvalidInput("update refused: " + what + " is not finite; weights left untouched");
   }
 }
+
+// While alive, CPU ops that autocast lowers (convolutions) run in bfloat16;
+// the weights they read are cast per use, so gradients reach fp32 weights.
+class Bf16Autocast {
+ public:
+  Bf16Autocast() : was_enabled_(at::autocast::is_cpu_enabled()) {
+    at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+    at::autocast::set_cpu_enabled(true);
+    at::autocast::increment_nesting();
+  }
+  ~Bf16Autocast() {
+    if (at::autocast::decrement_nesting() == 0) {
+      at::autocast::clear_cache();
+    }
+    at::autocast::set_cpu_enabled(was_enabled_);
+  }
+  Bf16Autocast(const Bf16Autocast&) = delete;
+  Bf16Autocast& operator=(const Bf16Autocast&) = delete;
+
+ private:
+  bool was_enabled_;
+};
 
 }  // namespace
 
@@ -108,6 +131,16 @@ struct SacAgent::Impl {
     contrastive_w =
         torch::rand({feat, feat}, torch::TensorOptions().device(device)).requires_grad_(true);
     makeOptimisers();
+  }
+
+  // Conv features of `images` for learning, in the configured precision;
+  // always fp32 out.
+  torch::Tensor features(ConvTrunk& net, const torch::Tensor& images) {
+    if (cfg.precision != "bf16") {
+      return net->forward(images);
+    }
+    Bf16Autocast bf16;
+    return net->forward(images).to(torch::kFloat);
   }
 
   std::vector<torch::nn::Module*> onlineModules() {
@@ -278,8 +311,8 @@ Metrics SacAgent::update(const Batch& batch) {
   torch::Tensor target_q;
   {
     torch::NoGradGuard no_grad;
-    const ActorOutput next = m.actor->forward(m.trunk->forward(next_obs), true);
-    const torch::Tensor z = m.target_proj->forward(m.target_trunk->forward(next_obs));
+    const ActorOutput next = m.actor->forward(m.features(m.trunk, next_obs), true);
+    const torch::Tensor z = m.target_proj->forward(m.features(m.target_trunk, next_obs));
     const torch::Tensor v =
         torch::min(m.target_q1->forward(z, next.pi), m.target_q2->forward(z, next.pi)) -
         m.alpha() * next.log_pi;
@@ -288,7 +321,7 @@ Metrics SacAgent::update(const Batch& batch) {
 
   // The conv features of obs are computed once: with gradients for the
   // critic, detached for the actor (whose loss must not reach the convs).
-  const torch::Tensor h = m.trunk->forward(obs);
+  const torch::Tensor h = m.features(m.trunk, obs);
   const torch::Tensor z = m.critic_proj->forward(h);
   const torch::Tensor current_q1 = m.q1->forward(z, action);
   const torch::Tensor current_q2 = m.q2->forward(z, action);
@@ -362,11 +395,11 @@ Metrics SacAgent::pretrainStep(const Batch& frames) {
   }
   const torch::Tensor anchor = m.cropped(frames.obs, n, true, &m.crop_a);
   const torch::Tensor positive = m.cropped(frames.obs, n, true, &m.crop_b);
-  const torch::Tensor query = m.critic_proj->forward(m.trunk->forward(anchor));
+  const torch::Tensor query = m.critic_proj->forward(m.features(m.trunk, anchor));
   torch::Tensor key;
   {
     torch::NoGradGuard no_grad;
-    key = m.target_proj->forward(m.target_trunk->forward(positive));
+    key = m.target_proj->forward(m.features(m.target_trunk, positive));
   }
   torch::Tensor logits = torch::matmul(torch::matmul(query, m.contrastive_w), key.t());
   logits = logits - std::get<0>(logits.max(1, true));
@@ -405,7 +438,7 @@ Metrics SacAgent::behaviourCloningStep(const Batch& batch) {
   const torch::Tensor target = torch::from_blob(const_cast<float*>(batch.actions.data()),
                                                 {batch.size, kActionDim}, torch::kFloat)
                                    .to(m.device);
-  const ActorOutput out = m.actor->forward(m.trunk->forward(obs), false);
+  const ActorOutput out = m.actor->forward(m.features(m.trunk, obs), false);
   const torch::Tensor loss = torch::nn::functional::mse_loss(out.mu, target);
   requireFinite(loss, "behaviour cloning loss");
   m.bc_opt->zero_grad();

@@ -1,10 +1,12 @@
 // coder_bench_learner: throughput of the learning core at the method's sizes
 // (2 cameras, 100 px images cropped to 84, batch 128). Prints one figure per
-// line; no assertion on time. Usage: coder_bench_learner [config.yaml]
+// line; no assertion on time.
+// Usage: coder_bench_learner [config.yaml] [--precision fp32|bf16]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "coder/core/coder_config.h"
@@ -47,8 +49,26 @@ Batch randomBatch(const coder::core::CoderConfig& c, int n, std::mt19937* rng) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const coder::core::CoderConfig config =
-      argc > 1 ? coder::core::CoderConfig::load(argv[1]) : coder::core::CoderConfig();
+  std::string path;
+  std::string precision;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--precision" && i + 1 < argc) {
+      precision = argv[++i];
+    } else {
+      path = arg;
+    }
+  }
+  coder::core::CoderConfig config =
+      path.empty() ? coder::core::CoderConfig() : coder::core::CoderConfig::load(path);
+  if (!precision.empty()) {
+    config.precision = precision;
+  }
+  if (config.precision != "fp32" && config.precision != "bf16") {
+    std::fprintf(stderr, "--precision: '%s' is not one of fp32, bf16\n", config.precision.c_str());
+    return 2;
+  }
+  std::printf("precision %s\n", config.precision.c_str());
   coder::learning::TorchRuntime::configure(config.threads);
   std::printf("%s, %d threads\n", coder::learning::TorchRuntime::describe().c_str(),
               coder::learning::TorchRuntime::threads());

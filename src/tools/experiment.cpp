@@ -2,7 +2,7 @@
 // simulator, in-process (the same loop and libraries as the ROS nodes).
 //
 //   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
-//                    [--no-pretrain] [--no-aug] [--run-dir runs/pickup_coder_s0]
+//                    [--no-pretrain] [--no-aug] [--precision bf16] [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
 //                    [--config config/coder.yaml] [--checkpoint-every 5]
 //
@@ -41,6 +41,7 @@ struct Args {
   int episodes = 80;
   bool pretrain = true;
   bool augment = true;
+  std::string precision;  // empty: the config's
   std::string run_dir;
   int eval_every = 10;
   int eval_episodes = 10;
@@ -52,7 +53,8 @@ struct Args {
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr,
                "coder_experiment: %s\nusage: coder_experiment --task T --method coder|rad|bc "
-               "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--run-dir D] "
+               "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--precision "
+               "fp32|bf16] [--run-dir D] "
                "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] "
                "[--config F]\n",
                why.c_str());
@@ -90,6 +92,11 @@ Args parse(int argc, char** argv) {
       a.pretrain = false;
     } else if (key == "--no-aug") {
       a.augment = false;
+    } else if (key == "--precision") {
+      a.precision = value();
+      if (a.precision != "fp32" && a.precision != "bf16") {
+        usage("option --precision: '" + a.precision + "' is not one of fp32, bf16");
+      }
     } else if (key == "--run-dir") {
       a.run_dir = value();
     } else if (key == "--eval-every") {
@@ -112,8 +119,8 @@ Args parse(int argc, char** argv) {
   }
   if (a.run_dir.empty()) {
     a.run_dir = "runs/" + a.task + "_" + a.method + "_d" + std::to_string(a.demos) +
-                (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") + "_s" +
-                std::to_string(a.seed);
+                (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") +
+                (a.precision.empty() ? "" : "_" + a.precision) + "_s" + std::to_string(a.seed);
   }
   return a;
 }
@@ -258,6 +265,9 @@ int main(int argc, char** argv) {
     coder::core::CoderConfig config = coder::core::CoderConfig::load(args.config);
     config.seed = static_cast<int>(args.seed);
     config.augmentation.random_crop = args.augment;
+    if (!args.precision.empty()) {
+      config.precision = args.precision;
+    }
     coder::learning::TorchRuntime::configure(config.threads);
     makeDirectories(args.run_dir);
 
@@ -315,7 +325,8 @@ int main(int argc, char** argv) {
       std::ofstream summary(args.run_dir + "/summary.yaml");
       summary << "task: " << args.task << "\nmethod: " << args.method << "\ndemos: " << args.demos
               << "\npretrain: " << (options.pretrain ? "true" : "false")
-              << "\naugmentation: " << (args.augment ? "true" : "false") << "\nseed: " << args.seed
+              << "\naugmentation: " << (args.augment ? "true" : "false")
+              << "\nprecision: " << config.precision << "\nseed: " << args.seed
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
               << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()

@@ -45,6 +45,7 @@ TEST(CoderConfig, RejectsOutOfRangeValues) {
   EXPECT_NE(errorOf("sac:\n  discount: 1.5\n").find("key 'sac.discount'"), std::string::npos);
   EXPECT_NE(errorOf("replay:\n  capacity: 0\n").find("key 'replay.capacity'"), std::string::npos);
   EXPECT_NE(errorOf("device: gpu\n").find("not one of: cpu, cuda"), std::string::npos);
+  EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16"), std::string::npos);
 }
 
 TEST(CoderConfig, RejectsInconsistentCombinations) {
@@ -56,6 +57,9 @@ TEST(CoderConfig, RejectsInconsistentCombinations) {
   EXPECT_NE(errorOf("observation:\n  crop_size: 16\n  image_size: 16\nencoder:\n  conv_layers: 8\n")
                 .find("leave no pixels"),
             std::string::npos);
+  EXPECT_NE(
+      errorOf("device: cuda\nprecision: bf16\n").find("bf16 is implemented for device cpu only"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -28,8 +28,36 @@ class SacAgentTest : public ::testing::Test {
   std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/coder_" + name; }
 };
 
-TEST_F(SacAgentTest, LearnsTheRewardedActionOnAPixelBandit) {
-  SacAgent agent(tinyConfig(1));
+// The learning tests run in both precisions: bf16 convolutions must learn too.
+class SacAgentPrecisionTest : public SacAgentTest,
+                              public ::testing::WithParamInterface<std::string> {
+ protected:
+  core::CoderConfig config(int seed) const {
+    core::CoderConfig c = tinyConfig(seed);
+    c.precision = GetParam();
+    return c;
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Precisions, SacAgentPrecisionTest, ::testing::Values("fp32", "bf16"),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST_F(SacAgentTest, Bf16ChangesTheArithmeticButNotTheLoss) {
+  core::CoderConfig c = tinyConfig(6);
+  SacAgent fp32(c);
+  c.precision = "bf16";
+  SacAgent bf16(c);
+  DotBandit task(32, 6);
+  const Batch batch = task.batch(32);
+  // Same seed, same weights, same batch: the first losses differ only by rounding.
+  const double a = fp32.update(batch).at("critic_loss");
+  const double b = bf16.update(batch).at("critic_loss");
+  EXPECT_NE(a, b) << "bf16 made no difference: is autocast engaged?";
+  EXPECT_NEAR(a, b, 0.05 * std::abs(a) + 1e-3);
+}
+
+TEST_P(SacAgentPrecisionTest, LearnsTheRewardedActionOnAPixelBandit) {
+  SacAgent agent(config(1));
   DotBandit task(32, 5);
   const auto left = task.frame(false);
   const auto right = task.frame(true);
@@ -50,8 +78,8 @@ TEST_F(SacAgentTest, LearnsTheRewardedActionOnAPixelBandit) {
   EXPECT_GE(correct, 19);
 }
 
-TEST_F(SacAgentTest, ContrastivePretrainingLearnsToMatchCropsOfTheSameFrame) {
-  SacAgent agent(tinyConfig(2));
+TEST_P(SacAgentPrecisionTest, ContrastivePretrainingLearnsToMatchCropsOfTheSameFrame) {
+  SacAgent agent(config(2));
   // 64 distinct frames: dot position and colour vary.
   std::vector<std::vector<std::uint8_t>> frames;
   for (int i = 0; i < 64; ++i) {
@@ -93,8 +121,8 @@ TEST_F(SacAgentTest, ContrastivePretrainingLearnsToMatchCropsOfTheSameFrame) {
   EXPECT_THROW(agent.pretrainStep(batch()), Error);
 }
 
-TEST_F(SacAgentTest, BehaviourCloningFitsTheDemoActions) {
-  SacAgent agent(tinyConfig(3));
+TEST_P(SacAgentPrecisionTest, BehaviourCloningFitsTheDemoActions) {
+  SacAgent agent(config(3));
   DotBandit task(32, 9);
   Batch demos;
   demos.size = 32;

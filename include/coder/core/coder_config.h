@@ -78,6 +78,10 @@ struct AugmentationConfig {
 /// The whole algorithm: one set of hyperparameters for every task.
 struct CoderConfig {
   std::string device = "cpu";  ///< cpu | cuda
+  /// fp32 | bf16: bf16 runs the convolutions of updates, pre-training and
+  /// behaviour cloning in bfloat16 (CPU autocast through oneDNN, fast on CPUs
+  /// with avx512_bf16); weights, optimiser state, heads and acting stay fp32.
+  std::string precision = "fp32";
   int seed = 0;
   int threads = 2;  ///< intra-op threads of the learner
   ObservationConfig observation;
