@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
+#include <torch/serialize/input-archive.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
 #include <numeric>
 
 #include "coder/core/atomic_file.h"
@@ -119,6 +122,69 @@ TEST_P(SacAgentPrecisionTest, ContrastivePretrainingLearnsToMatchCropsOfTheSameF
   agent.finishPretraining();
   EXPECT_TRUE(agent.pretrained());
   EXPECT_THROW(agent.pretrainStep(batch()), Error);
+}
+
+// Every tensor of module `name` in a checkpoint, by dotted parameter name.
+std::map<std::string, torch::Tensor> moduleTensors(const std::string& path,
+                                                   const std::string& name) {
+  torch::serialize::InputArchive checkpoint;
+  checkpoint.load_from(path);
+  torch::serialize::InputArchive module;
+  checkpoint.read(name, module);
+  std::map<std::string, torch::Tensor> out;
+  std::function<void(torch::serialize::InputArchive&, const std::string&)> walk =
+      [&](torch::serialize::InputArchive& a, const std::string& prefix) {
+        for (const std::string& key : a.keys()) {
+          torch::Tensor t;
+          torch::serialize::InputArchive child;
+          if (a.try_read(key, t)) {
+            out[prefix + key] = t;
+          } else if (a.try_read(key, child)) {
+            walk(child, prefix + key + ".");
+          }
+        }
+      };
+  walk(module, "");
+  return out;
+}
+
+TEST_F(SacAgentTest, KeyEncoderMovesOnlyByItsMovingAverage) {
+  const core::CoderConfig c = tinyConfig(7);
+  SacAgent agent(c);
+  Batch frames;
+  frames.size = 16;
+  frames.channels = 6;
+  frames.height = frames.width = 32;
+  for (int i = 0; i < frames.size; ++i) {
+    const auto f = dotFrame(32, 2 + i, 20 - i, i % 3);
+    frames.obs.insert(frames.obs.end(), f.begin(), f.end());
+  }
+  const std::string before = tempPath("ema_before.pt");
+  const std::string after = tempPath("ema_after.pt");
+  agent.save(before);
+  agent.pretrainStep(frames);
+  agent.save(after);
+  const double tau = c.pretrain.key_tau;
+  for (const auto& pair :
+       {std::make_pair("trunk", "target_trunk"), std::make_pair("critic_proj", "target_proj")}) {
+    const auto online0 = moduleTensors(before, pair.first);
+    const auto online1 = moduleTensors(after, pair.first);
+    const auto key0 = moduleTensors(before, pair.second);
+    const auto key1 = moduleTensors(after, pair.second);
+    ASSERT_FALSE(online1.empty());
+    ASSERT_EQ(key1.size(), online1.size());
+    bool online_moved = false;
+    for (const auto& entry : online1) {
+      const std::string& n = entry.first;
+      online_moved = online_moved || !torch::equal(entry.second, online0.at(n));
+      // No gradient step: exactly (1 - tau) key + tau online, nothing else.
+      const torch::Tensor expected = (1.0 - tau) * key0.at(n) + tau * entry.second;
+      EXPECT_TRUE(torch::allclose(key1.at(n), expected, 1e-5, 1e-6)) << pair.second << "." << n;
+    }
+    EXPECT_TRUE(online_moved) << pair.first << " did not learn";
+  }
+  std::remove(before.c_str());
+  std::remove(after.c_str());
 }
 
 TEST_P(SacAgentPrecisionTest, BehaviourCloningFitsTheDemoActions) {
