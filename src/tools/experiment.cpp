@@ -2,7 +2,8 @@
 // simulator, in-process (the same loop and libraries as the ROS nodes).
 //
 //   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
-//                    [--no-pretrain] [--no-aug] [--precision bf16] [--run-dir runs/pickup_coder_s0]
+//                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
+//                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
 //                    [--config config/coder.yaml] [--checkpoint-every 5]
 //
@@ -41,7 +42,8 @@ struct Args {
   int episodes = 80;
   bool pretrain = true;
   bool augment = true;
-  std::string precision;  // empty: the config's
+  std::string precision;           // empty: the config's
+  double updates_per_step = -1.0;  // negative: the config's
   std::string run_dir;
   int eval_every = 10;
   int eval_episodes = 10;
@@ -54,7 +56,7 @@ struct Args {
   std::fprintf(stderr,
                "coder_experiment: %s\nusage: coder_experiment --task T --method coder|rad|bc "
                "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--precision "
-               "fp32|bf16] [--run-dir D] "
+               "fp32|bf16] [--updates-per-step X] [--run-dir D] "
                "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] "
                "[--config F]\n",
                why.c_str());
@@ -97,6 +99,16 @@ Args parse(int argc, char** argv) {
       if (a.precision != "fp32" && a.precision != "bf16") {
         usage("option --precision: '" + a.precision + "' is not one of fp32, bf16");
       }
+    } else if (key == "--updates-per-step") {
+      const std::string v = value();
+      try {
+        a.updates_per_step = std::stod(v);
+      } catch (const std::exception&) {
+        usage("option --updates-per-step: '" + v + "' is not a number");
+      }
+      if (!(a.updates_per_step >= 0.0 && a.updates_per_step <= 100.0)) {
+        usage("option --updates-per-step: " + v + " is outside [0, 100]");
+      }
     } else if (key == "--run-dir") {
       a.run_dir = value();
     } else if (key == "--eval-every") {
@@ -118,9 +130,12 @@ Args parse(int argc, char** argv) {
     a.pretrain = false;
   }
   if (a.run_dir.empty()) {
+    char ups[32];
+    std::snprintf(ups, sizeof(ups), "_ups%g", a.updates_per_step);
     a.run_dir = "runs/" + a.task + "_" + a.method + "_d" + std::to_string(a.demos) +
                 (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") +
-                (a.precision.empty() ? "" : "_" + a.precision) + "_s" + std::to_string(a.seed);
+                (a.precision.empty() ? "" : "_" + a.precision) +
+                (a.updates_per_step < 0.0 ? "" : ups) + "_s" + std::to_string(a.seed);
   }
   return a;
 }
@@ -268,6 +283,9 @@ int main(int argc, char** argv) {
     if (!args.precision.empty()) {
       config.precision = args.precision;
     }
+    if (args.updates_per_step >= 0.0) {
+      config.sac.updates_per_step = args.updates_per_step;
+    }
     coder::learning::TorchRuntime::configure(config.threads);
     makeDirectories(args.run_dir);
 
@@ -326,7 +344,8 @@ int main(int argc, char** argv) {
       summary << "task: " << args.task << "\nmethod: " << args.method << "\ndemos: " << args.demos
               << "\npretrain: " << (options.pretrain ? "true" : "false")
               << "\naugmentation: " << (args.augment ? "true" : "false")
-              << "\nprecision: " << config.precision << "\nseed: " << args.seed
+              << "\nprecision: " << config.precision
+              << "\nupdates_per_step: " << config.sac.updates_per_step << "\nseed: " << args.seed
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
               << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
