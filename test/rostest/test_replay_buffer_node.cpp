@@ -43,7 +43,9 @@ TEST(ReplayBufferNode, InsertStatsSampleAndRejection) {
   EXPECT_EQ(s.demo_transitions, 3U);
   EXPECT_EQ(s.online_transitions, 2U);
   EXPECT_EQ(s.capacity, 1000U);
-  EXPECT_GT(s.disk_bytes, 5U * 2 * 6 * 16 * 16);
+  // Every record holds at least its next frame (a step continuing its
+  // episode shares its first frame with the step before).
+  EXPECT_GT(s.disk_bytes, 5U * 6 * 16 * 16);
 
   coder::Sample sample;
   sample.request.batch_size = 32;
