@@ -2,9 +2,11 @@
 // with both 100x100 camera renders, under the scripted expert (so contacts
 // happen as in real episodes). Prints `physics only: N steps/s` and
 // `with 2 renders: N steps/s`, and where the time of a rendered step goes.
-// Usage: coder_bench_sim [--task pickup] [--steps 2000]
+// Usage: coder_bench_sim [--task pickup] [--steps 2000] [--shadows]
+// (--shadows: shadow maps on, as `shadows: true` in config/sim.yaml)
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "coder/sim/xarm_sim.h"
@@ -22,15 +24,27 @@ double since(Clock::time_point t) {
 int main(int argc, char** argv) {
   std::string task = "pickup";
   int steps = 2000;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool shadows = false;
+  for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
-    if (key == "--task") {
-      task = argv[i + 1];
-    } else if (key == "--steps") {
-      steps = std::stoi(argv[i + 1]);
+    if (key == "--shadows") {
+      shadows = true;
+    } else if (key == "--task" && i + 1 < argc) {
+      task = argv[++i];
+    } else if (key == "--steps" && i + 1 < argc) {
+      steps = std::stoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: coder_bench_sim [--task T] [--steps N] [--shadows]\n");
+      return 2;
     }
   }
-  auto sim = coder::sim::XarmSim::fromPackage(CODER_SOURCE_DIR, task, true);
+  const std::string root = CODER_SOURCE_DIR;
+  coder::sim::SimConfig config = coder::sim::SimConfig::load(root + "/config/sim.yaml");
+  config.shadows = shadows;
+  auto sim = std::make_unique<coder::sim::XarmSim>(
+      config, task, coder::sim::TaskConfig::load(root + "/config/tasks/" + task + ".yaml"), root,
+      true);
+  std::printf("shadows %s\n", shadows ? "on" : "off");
   double physics = 0.0;
   double render = 0.0;
   double expert = 0.0;
