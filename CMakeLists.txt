@@ -77,16 +77,38 @@ add_library(coder_replay
   src/replay/segment_log.cpp)
 target_link_libraries(coder_replay PUBLIC coder_core)
 
-add_library(coder_sim
+# The simulator's headless GL: EGL surfaceless on Mesa, or OSMesa where Mesa's
+# EGL is missing. A binary links one of them, never both.
+set(CODER_GL_BACKEND "EGL" CACHE STRING "headless GL of the simulator's cameras: EGL or OSMesa")
+set_property(CACHE CODER_GL_BACKEND PROPERTY STRINGS EGL OSMesa)
+find_library(OSMESA_LIBRARY OSMesa)
+add_library(coder_sim_objects OBJECT
   src/sim/mujoco_model.cpp
   src/sim/renderer.cpp
   src/sim/sim_config.cpp
   src/sim/tasks.cpp
   src/sim/urdf_mjcf.cpp
   src/sim/xarm_sim.cpp)
-target_include_directories(coder_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(coder_sim PUBLIC coder_core mujoco::mujoco
-  PRIVATE ${urdfdom_LIBRARIES} OpenGL::EGL OpenGL::OpenGL)
+set_target_properties(coder_sim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(coder_sim_objects PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(coder_sim_objects PUBLIC coder_core mujoco::mujoco)
+# coder_sim_<backend>: the simulator on one GL backend.
+function(coder_sim_library name backend)
+  if(backend STREQUAL "EGL")
+    add_library(${name} $<TARGET_OBJECTS:coder_sim_objects> src/sim/gl_context_egl.cpp)
+    target_link_libraries(${name} PRIVATE OpenGL::EGL OpenGL::OpenGL)
+  elseif(backend STREQUAL "OSMesa")
+    if(NOT OSMESA_LIBRARY)
+      message(FATAL_ERROR "CODER_GL_BACKEND=OSMesa needs libOSMesa (Debian: libosmesa6-dev)")
+    endif()
+    add_library(${name} $<TARGET_OBJECTS:coder_sim_objects> src/sim/gl_context_osmesa.cpp)
+    target_link_libraries(${name} PRIVATE ${OSMESA_LIBRARY})
+  else()
+    message(FATAL_ERROR "CODER_GL_BACKEND: '${backend}' is not one of EGL, OSMesa")
+  endif()
+  target_link_libraries(${name} PUBLIC coder_core mujoco::mujoco PRIVATE ${urdfdom_LIBRARIES})
+endfunction()
+coder_sim_library(coder_sim ${CODER_GL_BACKEND})
 
 add_library(coder_xarm
   src/xarm/arm_driver.cpp
@@ -198,9 +220,15 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_replay coder_replay)
 
   coder_gtest(test_sim test/sim/test_mujoco_model.cpp test/sim/test_xarm_sim.cpp
-    test/sim/test_urdf_mjcf.cpp)
+    test/sim/test_urdf_mjcf.cpp test/sim/test_rendering.cpp)
   target_include_directories(test_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(test_sim coder_sim ${urdfdom_LIBRARIES} Eigen3::Eigen)
+  # The rendering tests again on the other backend (OSMesa when the build uses EGL).
+  if(OSMESA_LIBRARY AND CODER_GL_BACKEND STREQUAL "EGL")
+    coder_sim_library(coder_sim_osmesa OSMesa)
+    coder_gtest(test_rendering_osmesa test/sim/test_rendering.cpp)
+    target_link_libraries(test_rendering_osmesa coder_sim_osmesa)
+  endif()
 
   coder_gtest(test_xarm test/xarm/test_frame_codec.cpp test/xarm/test_commands.cpp
     test/xarm/test_arm_driver.cpp)

@@ -9,9 +9,13 @@
 namespace coder {
 namespace sim {
 
+class GlContext;
+
 /// Headless rendering of two MuJoCo cameras into one offscreen buffer with a
-/// single readback, on an EGL surfaceless context (Mesa). Every EGL and GL
-/// failure throws SimError with its code.
+/// single readback, on an EGL surfaceless context (Mesa), or on OSMesa in a
+/// build with -DCODER_GL_BACKEND=OSMesa (for machines without Mesa's EGL; a
+/// binary links one of the two, never both). Every EGL, OSMesa and GL failure
+/// throws SimError with its code.
 class Renderer {
  public:
   /// `width` x `height` per camera; the model's offscreen buffer must be at
@@ -27,8 +31,7 @@ class Renderer {
               std::vector<std::uint8_t>* out);
 
  private:
-  struct Gl;
-  std::unique_ptr<Gl> gl_;
+  std::unique_ptr<GlContext> gl_;
   mjvScene scene_;
   mjvOption option_;
   mjrContext context_;
