@@ -20,8 +20,9 @@ milliseconds ms(double seconds) {
   return milliseconds(static_cast<std::int64_t>(seconds * 1000.0));
 }
 
-constexpr double kArrivalTolerance = 0.002;  // [m] a target this close counts as reached
-constexpr int kGripperTolerance = 10;        // [gripper units]
+constexpr double kArrivalTolerance = 0.002;    // [m] a target this close counts as reached
+constexpr int kGripperTolerance = 10;          // [gripper units]
+constexpr milliseconds kStaleStopWindow{500};  // after a recovery, see the watchdog
 
 ClientOptions clientOptions(const DriverConfig& c) {
   ClientOptions o;
@@ -429,6 +430,8 @@ void ArmDriver::watchdog() {
   auto moving_since = Clock::time_point{};
   auto next_reconnect = Clock::now();
   int last_state = 0;
+  Clock::time_point seen_clear{};
+  bool ready_since_clear = true;
   while (running_) {
     std::this_thread::sleep_for(milliseconds(5));
     const auto now = Clock::now();
@@ -480,9 +483,22 @@ void ArmDriver::watchdog() {
       continue;
     }
     {
-      // Frames from before the last recovery describe the old fault.
+      // Frames from before the last recovery describe the old fault, and so
+      // may the stopped frames that were already on their way when it
+      // finished: until the controller reports a state other than stopped
+      // (for at most kStaleStopWindow), a stopped frame is not a new stop.
       std::lock_guard<std::mutex> lock(mutex_);
       if (received <= cleared_at_) {
+        continue;
+      }
+      if (cleared_at_ != seen_clear) {
+        seen_clear = cleared_at_;
+        ready_since_clear = false;
+      }
+      const bool stopped = r.state == static_cast<std::uint8_t>(ArmStateCode::kStopped);
+      if (!stopped) {
+        ready_since_clear = true;
+      } else if (!ready_since_clear && received < cleared_at_ + kStaleStopWindow) {
         continue;
       }
     }
