@@ -1,0 +1,14 @@
+task: move
+method: coder
+demos: 10
+pretrain: true
+augmentation: true
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 4000
+final_successes: 6
+final_episodes: 30
+first_success_episode: 71
+first_success_wall_time: 3782.55
+wall_time: 4950.03
