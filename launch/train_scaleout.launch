@@ -13,6 +13,10 @@
     <param name="directory" value="$(arg run_dir)/replay"/>
   </node>
   <node name="learner" pkg="coder" type="learner" output="screen">
+    <!-- OpenMP threads sleep instead of spinning while they wait: spinning
+         threads slowed a learner sharing the cores about 10x
+         (docs/PERFORMANCE.md). -->
+    <env name="OMP_WAIT_POLICY" value="PASSIVE"/>
     <param name="config" value="$(arg config)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
     <param name="demos" value="$(arg demos)"/>

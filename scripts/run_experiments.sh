@@ -6,6 +6,9 @@
 # Queue file: one run per line, the coder_experiment arguments without
 # --run-dir; '#' starts a comment.
 set -uo pipefail
+# LibTorch's OpenMP threads sleep while they wait instead of spinning, which
+# costs a run sharing the cores with anything else up to 10x (PERFORMANCE.md).
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=$root/catkin_ws/devel/lib/coder/coder_experiment
 queue=${1:?usage: run_experiments.sh <queue file>}

@@ -4,6 +4,8 @@
 #include <ATen/Parallel.h>
 #include <torch/version.h>
 
+#include <cstdlib>
+
 #include "coder/core/error.h"
 #include "coder/core/memory_tuning.h"
 
@@ -23,7 +25,10 @@ int TorchRuntime::threads() { return at::get_num_threads(); }
 std::string TorchRuntime::describe() {
   return "LibTorch " + std::to_string(TORCH_VERSION_MAJOR) + "." +
          std::to_string(TORCH_VERSION_MINOR) + "." + std::to_string(TORCH_VERSION_PATCH) +
-         (at::hasCUDA() ? " with CUDA" : " (CPU only)");
+         (at::hasCUDA() ? " with CUDA" : " (CPU only)") + ", OpenMP wait policy " +
+         (std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY")
+                                                    : "default (spins; set OMP_WAIT_POLICY=PASSIVE "
+                                                      "when other processes share the cores)");
 }
 
 }  // namespace learning
