@@ -278,6 +278,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_xarm_driver_node coder_ros)
   add_dependencies(test_xarm_driver_node xarm_driver)
 
+  add_rostest_gtest(test_actor_params test/rostest/actor_params.test
+    test/rostest/test_actor_params.cpp)
+  target_link_libraries(test_actor_params ${catkin_LIBRARIES})
+  add_dependencies(test_actor_params actor)
+
   add_rostest_gtest(test_train_graph test/rostest/train_graph.test
     test/rostest/test_train_graph.cpp)
   target_link_libraries(test_train_graph coder_ros)
