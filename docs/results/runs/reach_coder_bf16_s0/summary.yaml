@@ -1,0 +1,16 @@
+task: reach
+method: coder
+demos: 10
+pretrain: true
+augmentation: true
+precision: bf16
+updates_per_step: 1
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 4000
+final_successes: 30
+final_episodes: 30
+first_success_episode: 24
+first_success_wall_time: 1699.55
+wall_time: 3804.31
