@@ -89,6 +89,23 @@ void RosArmEnv::waitForImages(const ros::Time& after) {
   }
 }
 
+void RosArmEnv::waitForOperator(std::unique_lock<std::mutex>* lock,
+                                const std::function<bool()>& ready,
+                                const std::function<std::string()>& hint, double hint_every_s,
+                                const std::string& what) {
+  ros::WallTime next_hint = ros::WallTime::now();
+  while (!ready()) {
+    if (!ros::ok()) {
+      throw Error("shutting down while waiting for " + what);
+    }
+    if (ros::WallTime::now() >= next_hint) {
+      ROS_INFO_STREAM(hint());
+      next_hint = ros::WallTime::now() + ros::WallDuration(hint_every_s);
+    }
+    images_changed_.wait_for(*lock, std::chrono::milliseconds(100));
+  }
+}
+
 void RosArmEnv::reset(std::uint64_t seed) {
   // Images published before our subscriptions connect are lost: wait for them.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(image_timeout_);
@@ -106,26 +123,15 @@ void RosArmEnv::reset(std::uint64_t seed) {
     throw Error("xarm/reset refused: " + srv.response.message);
   }
   steps_ = 0;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    success_pressed_ = false;
-  }
   if (teleop_reward_) {
     // A person resets the real scene: the episode starts on their Start press.
     // A press since the previous episode ended counts, also one given while
     // the arm was still moving home.
     std::unique_lock<std::mutex> lock(mutex_);
-    ros::WallTime next_hint = ros::WallTime::now();
-    while (start_presses_ == start_used_) {
-      if (!ros::ok()) {
-        throw Error("shutting down while waiting for the Start button");
-      }
-      if (ros::WallTime::now() >= next_hint) {
-        ROS_INFO_STREAM("actor: the arm is home; set up the scene, then press Start");
-        next_hint = ros::WallTime::now() + ros::WallDuration(30.0);
-      }
-      images_changed_.wait_for(lock, std::chrono::milliseconds(100));
-    }
+    waitForOperator(
+        &lock, [this] { return start_presses_ != start_used_; },
+        [] { return std::string("actor: the arm is home; set up the scene, then press Start"); },
+        30.0, "the Start button");
     start_used_ = start_presses_;
   }
   {
@@ -189,19 +195,13 @@ bool RosArmEnv::intervene(core::Action* action) {
 core::Action RosArmEnv::expertAction() {
   if (teleop_demos_) {
     std::unique_lock<std::mutex> lock(mutex_);
-    ros::WallTime next_hint = ros::WallTime::now();
-    while (teleop_count_ == teleop_used_) {
-      if (!ros::ok()) {
-        throw Error("shutting down while waiting for the operator");
-      }
-      if (ros::WallTime::now() >= next_hint) {
-        ROS_INFO_STREAM("actor: demonstration step "
-                        << steps_ + 1 << "/" << episode_length_
-                        << ": waiting for the joystick (hold the deadman)");
-        next_hint = ros::WallTime::now() + ros::WallDuration(10.0);
-      }
-      images_changed_.wait_for(lock, std::chrono::milliseconds(100));
-    }
+    waitForOperator(
+        &lock, [this] { return teleop_count_ != teleop_used_; },
+        [this] {
+          return "actor: demonstration step " + std::to_string(steps_ + 1) + "/" +
+                 std::to_string(episode_length_) + ": waiting for the joystick (hold the deadman)";
+        },
+        10.0, "the operator");
     teleop_used_ = teleop_count_;
     return fromMsg(teleop_->action);
   }

@@ -9,6 +9,7 @@
 #include <coder/TeleopCommand.h>
 
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -58,6 +59,12 @@ class RosArmEnv : public core::Env {
   void onImage(int camera, const sensor_msgs::Image::ConstPtr& msg);
   void onTeleop(const coder::TeleopCommand::ConstPtr& msg);
   void waitForImages(const ros::Time& after);
+  // Waits on images_changed_ (holding `lock` on mutex_) until `ready()`,
+  // logging `hint()` at once and then every `hint_every_s` [s].
+  // @throws Error "shutting down while waiting for <what>" when ROS stops.
+  void waitForOperator(std::unique_lock<std::mutex>* lock, const std::function<bool()>& ready,
+                       const std::function<std::string()>& hint, double hint_every_s,
+                       const std::string& what);
 
   ros::NodeHandle nh_;
   std::string task_;
