@@ -23,12 +23,14 @@ void TorchRuntime::configure(int threads) {
 int TorchRuntime::threads() { return at::get_num_threads(); }
 
 std::string TorchRuntime::describe() {
+  const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   return "LibTorch " + std::to_string(TORCH_VERSION_MAJOR) + "." +
          std::to_string(TORCH_VERSION_MINOR) + "." + std::to_string(TORCH_VERSION_PATCH) +
          (at::hasCUDA() ? " with CUDA" : " (CPU only)") + ", OpenMP wait policy " +
-         (std::getenv("OMP_WAIT_POLICY") != nullptr ? std::getenv("OMP_WAIT_POLICY")
-                                                    : "default (spins; set OMP_WAIT_POLICY=PASSIVE "
-                                                      "when other processes share the cores)");
+         (wait_policy != nullptr
+              ? wait_policy
+              : "default (spins; set OMP_WAIT_POLICY=PASSIVE when other processes share the "
+                "cores)");
 }
 
 }  // namespace learning

@@ -32,10 +32,6 @@ T get(const std::uint8_t* p) {
   return v;
 }
 
-}  // namespace
-
-namespace {
-
 // The fixed fields of a record (everything but the images).
 std::string recordHead(const core::Transition& t, std::uint8_t type) {
   std::string out;
@@ -111,8 +107,7 @@ ReplayBuffer::ReplayBuffer(ReplayOptions options)
                        " is outside [0, 1]");
   }
   auto visitor = [this](const std::string& log) {
-    return [this, log](std::uint64_t segment, std::uint32_t, const std::uint8_t* payload,
-                       std::size_t size) {
+    return [this, log](std::uint64_t segment, const std::uint8_t* payload, std::size_t size) {
       bool continues = false;
       core::Transition t = decode(payload, size, &continues);
       if (!continues) {

@@ -148,7 +148,6 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
                                          std::istreambuf_iterator<char>());
     std::size_t keep = data.size();
     std::uint32_t version = kVersion;
-    newest_version = kVersion;
     auto torn = [&](std::size_t offset, const std::string& why) {
       if (!newest) {
         throw StorageError(path + ": " + why + " at offset " + std::to_string(offset) +
@@ -193,7 +192,7 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
           throw StorageError(path + ": checksum mismatch in the record at offset " +
                              std::to_string(offset) + "; the log is corrupt");
         }
-        visit(segments[s], version, payload, length);
+        visit(segments[s], payload, length);
         offset += kRecordHeaderSize + length;
       }
     }

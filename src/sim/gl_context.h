@@ -19,9 +19,6 @@ class GlContext {
   /// Makes the context current on the calling thread. @throws SimError.
   void makeCurrent() const;
 
-  /// "EGL surfaceless" or "OSMesa".
-  static const char* backend();
-
  private:
   struct State;
   std::unique_ptr<State> state_;

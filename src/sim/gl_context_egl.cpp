@@ -90,7 +90,5 @@ void GlContext::makeCurrent() const {
   }
 }
 
-const char* GlContext::backend() { return "EGL surfaceless"; }
-
 }  // namespace sim
 }  // namespace coder

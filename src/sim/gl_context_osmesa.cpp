@@ -58,7 +58,5 @@ void GlContext::makeCurrent() const {
   }
 }
 
-const char* GlContext::backend() { return "OSMesa"; }
-
 }  // namespace sim
 }  // namespace coder

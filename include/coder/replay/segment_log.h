@@ -33,10 +33,9 @@ class SegmentLog {
   static constexpr std::size_t kRecordHeaderSize = 8;
   static constexpr std::uint32_t kMaxRecordBytes = 64U << 20;
 
-  /// Called for every intact record during open(), oldest first, with the
-  /// version of the segment it is in.
-  using Visitor = std::function<void(std::uint64_t segment, std::uint32_t version,
-                                     const std::uint8_t* payload, std::size_t size)>;
+  /// Called for every intact record during open(), oldest first.
+  using Visitor =
+      std::function<void(std::uint64_t segment, const std::uint8_t* payload, std::size_t size)>;
 
   /// One record's payload as pieces written back to back (no copy into one buffer).
   struct Piece {

@@ -56,8 +56,6 @@ class ServiceLink {
     }
   }
 
-  const std::string& name() const { return name_; }
-
  private:
   std::string name_;
   double retry_s_;
