@@ -2,7 +2,8 @@
 # Smoke and resume test of coder_experiment on the simulator with a small
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after its first checkpoint resumes without repeating
-# its demonstrations or pre-training.
+# its demonstrations or pre-training; bad --precision / --updates-per-step
+# values are refused.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -14,6 +15,19 @@ common=(--task reach --demos 2 --episodes 2 --eval-every 1 --eval-episodes 1 --f
         --config "$src/test/data/smoke_coder.yaml")
 
 fail() { echo "FAIL: $*"; exit 1; }
+
+# Bad overrides are refused at once (status 2), naming the option and the value.
+refused() {
+  local expected=$1
+  shift
+  local out status=0
+  out=$("$exe" "$@" 2>&1) || status=$?
+  [ "$status" -eq 2 ] || fail "$* exited with $status, expected 2"
+  grep -qF -- "$expected" <<<"$out" || fail "$*: no '$expected' in: $out"
+}
+refused "option --precision: 'fp16' is not one of fp32, bf16" --precision fp16
+refused "option --updates-per-step: 'many' is not a number" --updates-per-step many
+refused "option --updates-per-step: 500 is outside [0, 100]" --updates-per-step 500
 
 for method in coder rad bc; do
   dir=$scratch/$method
