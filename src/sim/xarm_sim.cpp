@@ -32,7 +32,11 @@ std::string buildScene(const SimConfig& c, const UrdfMjcf& robot, const Task& ta
     << "  <visual>\n"
     << "    <global offwidth=\"" << 2 * c.image_size << "\" offheight=\"" << c.image_size
     << "\"/>\n"
-    << "    <quality shadowsize=\"" << (c.shadows ? 1024 : 0) << "\" offsamples=\"0\"/>\n"
+    // Coarse tessellation: llvmpipe's cost is mostly per vertex, and MuJoCo's
+    // defaults (28 slices, 16 stacks, 4x4 quads a box face) cost 2.7x more
+    // render time for changes only along silhouette edges at 100x100.
+    << "    <quality shadowsize=\"" << (c.shadows ? 1024 : 0) << "\" offsamples=\"0\" "
+    << "numslices=\"16\" numstacks=\"2\" numquads=\"1\"/>\n"
     << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "  </visual>\n"
     << "  <default>\n"

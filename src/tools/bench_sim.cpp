@@ -2,8 +2,12 @@
 // with both 100x100 camera renders, under the scripted expert (so contacts
 // happen as in real episodes). Prints `physics only: N steps/s` and
 // `with 2 renders: N steps/s`, and where the time of a rendered step goes.
-// Usage: coder_bench_sim [--task pickup] [--steps 2000] [--shadows]
-// (--shadows: shadow maps on, as `shadows: true` in config/sim.yaml)
+// Usage: coder_bench_sim [--task pickup] [--steps 2000] [--repeat 3] [--shadows]
+// (--shadows: shadow maps on, as `shadows: true` in config/sim.yaml). Each
+// figure is the best of --repeat passes, every pass is listed: on a shared
+// machine other tenants only ever add time, so the best pass is the closest
+// to what the code costs.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -19,11 +23,48 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+struct Pass {
+  double total = 0.0;  // [s] wall time of the pass
+  double physics = 0.0;
+  double render = 0.0;
+  double expert = 0.0;
+  double resets = 0.0;
+};
+
+// `steps` expert-driven steps from seed `*seed` on, rendering after each one
+// when `render` is set.
+Pass runPass(coder::sim::XarmSim* sim, int steps, bool render, std::uint64_t* seed) {
+  Pass p;
+  sim->reset((*seed)++);
+  const auto start = Clock::now();
+  for (int i = 0; i < steps; ++i) {
+    auto t = Clock::now();
+    const coder::core::Action a = sim->expertAction();
+    p.expert += since(t);
+    t = Clock::now();
+    const coder::sim::SimStep s = sim->step(a);
+    p.physics += since(t);
+    if (render) {
+      t = Clock::now();
+      sim->observation();
+      p.render += since(t);
+    }
+    if (s.done) {
+      t = Clock::now();
+      sim->reset((*seed)++);
+      p.resets += since(t);
+    }
+  }
+  p.total = since(start);
+  return p;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string task = "pickup";
   int steps = 2000;
+  int repeat = 3;
   bool shadows = false;
   for (int i = 1; i < argc; ++i) {
     const std::string key = argv[i];
@@ -33,10 +74,17 @@ int main(int argc, char** argv) {
       task = argv[++i];
     } else if (key == "--steps" && i + 1 < argc) {
       steps = std::stoi(argv[++i]);
+    } else if (key == "--repeat" && i + 1 < argc) {
+      repeat = std::stoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: coder_bench_sim [--task T] [--steps N] [--shadows]\n");
+      std::fprintf(stderr,
+                   "usage: coder_bench_sim [--task T] [--steps N] [--repeat R] [--shadows]\n");
       return 2;
     }
+  }
+  if (steps < 1 || repeat < 1) {
+    std::fprintf(stderr, "coder_bench_sim: --steps and --repeat must be at least 1\n");
+    return 2;
   }
   const std::string root = CODER_SOURCE_DIR;
   coder::sim::SimConfig config = coder::sim::SimConfig::load(root + "/config/sim.yaml");
@@ -44,41 +92,27 @@ int main(int argc, char** argv) {
   auto sim = std::make_unique<coder::sim::XarmSim>(
       config, task, coder::sim::TaskConfig::load(root + "/config/tasks/" + task + ".yaml"), root,
       true);
-  std::printf("shadows %s\n", shadows ? "on" : "off");
-  double physics = 0.0;
-  double render = 0.0;
-  double expert = 0.0;
-  double resets = 0.0;
+  std::printf("shadows %s, %s, %d steps a pass, best of %d passes\n", shadows ? "on" : "off",
+              task.c_str(), steps, repeat);
   std::uint64_t seed = 0;
-  for (int pass = 0; pass < 2; ++pass) {
-    sim->reset(seed++);
-    const auto start = Clock::now();
-    for (int i = 0; i < steps; ++i) {
-      auto t = Clock::now();
-      const coder::core::Action a = sim->expertAction();
-      expert += pass == 1 ? since(t) : 0.0;
-      t = Clock::now();
-      const coder::sim::SimStep s = sim->step(a);
-      physics += pass == 1 ? since(t) : 0.0;
-      if (pass == 1) {
-        t = Clock::now();
-        sim->observation();
-        render += since(t);
-      }
-      if (s.done) {
-        t = Clock::now();
-        sim->reset(seed++);
-        resets += pass == 1 ? since(t) : 0.0;
+  Pass best[2];
+  for (int r = 0; r < repeat; ++r) {
+    for (int rendered = 0; rendered < 2; ++rendered) {
+      const Pass p = runPass(sim.get(), steps, rendered == 1, &seed);
+      std::printf("  pass %d %s: %.0f steps/s\n", r + 1,
+                  rendered ? "with 2 renders" : "physics only", steps / p.total);
+      if (r == 0 || p.total < best[rendered].total) {
+        best[rendered] = p;
       }
     }
-    const double total = since(start);
-    std::printf("%s: %.0f steps/s (%s, %d steps)\n", pass == 0 ? "physics only" : "with 2 renders",
-                steps / total, task.c_str(), steps);
   }
+  std::printf("physics only: %.0f steps/s\n", steps / best[0].total);
+  std::printf("with 2 renders: %.0f steps/s\n", steps / best[1].total);
+  const Pass& b = best[1];
   std::printf(
       "rendered step: physics %.3f ms (%d substeps), 2 renders + readback %.3f ms, "
       "expert %.3f ms, resets %.3f ms per step\n",
-      1e3 * physics / steps, sim->config().substeps, 1e3 * render / steps, 1e3 * expert / steps,
-      1e3 * resets / steps);
+      1e3 * b.physics / steps, sim->config().substeps, 1e3 * b.render / steps,
+      1e3 * b.expert / steps, 1e3 * b.resets / steps);
   return 0;
 }
