@@ -1,5 +1,6 @@
 #include "networks.h"
 
+#include <ATen/autocast_mode.h>
 #include <torch/nn/init.h>
 
 #include <cmath>
@@ -29,13 +30,34 @@ torch::Tensor ConvTrunkImpl::forward(const torch::Tensor& images) {
   return x.flatten(1);
 }
 
+Bf16Autocast::Bf16Autocast() : was_enabled_(at::autocast::is_cpu_enabled()) {
+  at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+  at::autocast::set_cpu_enabled(true);
+  at::autocast::increment_nesting();
+}
+
+Bf16Autocast::~Bf16Autocast() {
+  if (at::autocast::decrement_nesting() == 0) {
+    at::autocast::clear_cache();
+  }
+  at::autocast::set_cpu_enabled(was_enabled_);
+}
+
 ProjectionImpl::ProjectionImpl(std::int64_t in_features, int feature_dim)
     : fc_(register_module("fc", torch::nn::Linear(in_features, feature_dim))),
       norm_(register_module("norm",
                             torch::nn::LayerNorm(torch::nn::LayerNormOptions({feature_dim})))) {}
 
 torch::Tensor ProjectionImpl::forward(const torch::Tensor& features) {
-  return norm_->forward(fc_->forward(features));
+  if (features.scalar_type() != torch::kBFloat16) {
+    return norm_->forward(fc_->forward(features));
+  }
+  torch::Tensor y;
+  {
+    Bf16Autocast bf16;
+    y = fc_->forward(features);
+  }
+  return norm_->forward(y.to(torch::kFloat));
 }
 
 QHeadImpl::QHeadImpl(int feature_dim, int action_dim, int hidden_dim)
@@ -116,8 +138,11 @@ void softUpdate(torch::nn::Module& target, const torch::nn::Module& source, doub
 
 torch::Tensor imagesToTensor(std::vector<std::uint8_t>* pixels, int n, int channels, int side,
                              const torch::Device& device) {
+  // Channels-last (NHWC) strides: oneDNN's convolutions take them without the
+  // reorder into their blocked layout that plain NCHW costs on every call.
   return torch::from_blob(pixels->data(), {n, channels, side, side}, torch::kUInt8)
-      .to(device, torch::kFloat)
+      .to(device, torch::kFloat, /*non_blocking=*/false, /*copy=*/false,
+          torch::MemoryFormat::ChannelsLast)
       .div_(255.0);
 }
 

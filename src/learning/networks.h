@@ -29,7 +29,24 @@ class ConvTrunkImpl : public torch::nn::Module {
 };
 TORCH_MODULE(ConvTrunk);
 
+/// While alive, the CPU ops that autocast lowers (convolutions, matrix
+/// products) run in bfloat16; the fp32 weights they read are cast per use, so
+/// gradients reach fp32 master weights.
+class Bf16Autocast {
+ public:
+  Bf16Autocast();
+  ~Bf16Autocast();
+  Bf16Autocast(const Bf16Autocast&) = delete;
+  Bf16Autocast& operator=(const Bf16Autocast&) = delete;
+
+ private:
+  bool was_enabled_;
+};
+
 /// Linear -> LayerNorm on top of the conv features (the encoder's head).
+/// bfloat16 features (from convolutions under Bf16Autocast) run the Linear,
+/// the widest matrix product of the networks (39,200 -> 50 at 84 px), in
+/// bfloat16 too; the LayerNorm and the output are always fp32.
 class ProjectionImpl : public torch::nn::Module {
  public:
   ProjectionImpl(std::int64_t in_features, int feature_dim);
@@ -80,7 +97,8 @@ void initWeights(torch::nn::Module& module);
 /// target <- (1 - tau) target + tau source, parameter by parameter.
 void softUpdate(torch::nn::Module& target, const torch::nn::Module& source, double tau);
 
-/// uint8 N x C x H x W in a host buffer -> float [0, 1] tensor on `device`.
+/// uint8 N x C x H x W in a host buffer -> float [0, 1] tensor on `device`,
+/// in channels-last memory format (the logical shape stays N x C x H x W).
 torch::Tensor imagesToTensor(std::vector<std::uint8_t>* pixels, int n, int channels, int side,
                              const torch::Device& device);
 

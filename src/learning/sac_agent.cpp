@@ -1,7 +1,6 @@
 #include "coder/learning/sac_agent.h"
 
 #include <ATen/Context.h>
-#include <ATen/autocast_mode.h>
 #include <torch/autograd.h>
 #include <torch/nn/functional/loss.h>
 #include <torch/optim/adam.h>
@@ -42,28 +41,6 @@ void requireFinite(const torch::Tensor& value, const std::string& what) {
     throw InvalidInput("update refused: " + what + " is not finite; weights left untouched");
   }
 }
-
-// While alive, CPU ops that autocast lowers (convolutions) run in bfloat16;
-// the weights they read are cast per use, so gradients reach fp32 weights.
-class Bf16Autocast {
- public:
-  Bf16Autocast() : was_enabled_(at::autocast::is_cpu_enabled()) {
-    at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
-    at::autocast::set_cpu_enabled(true);
-    at::autocast::increment_nesting();
-  }
-  ~Bf16Autocast() {
-    if (at::autocast::decrement_nesting() == 0) {
-      at::autocast::clear_cache();
-    }
-    at::autocast::set_cpu_enabled(was_enabled_);
-  }
-  Bf16Autocast(const Bf16Autocast&) = delete;
-  Bf16Autocast& operator=(const Bf16Autocast&) = delete;
-
- private:
-  bool was_enabled_;
-};
 
 }  // namespace
 
@@ -133,14 +110,15 @@ struct SacAgent::Impl {
     makeOptimisers();
   }
 
-  // Conv features of `images` for learning, in the configured precision;
-  // always fp32 out.
+  // Conv features of `images` for learning, in the configured precision:
+  // bfloat16 features under bf16, which the Projection heads consume as
+  // such (acting and the policy export stay fp32 throughout).
   torch::Tensor features(ConvTrunk& net, const torch::Tensor& images) {
     if (cfg.precision != "bf16") {
       return net->forward(images);
     }
     Bf16Autocast bf16;
-    return net->forward(images).to(torch::kFloat);
+    return net->forward(images);
   }
 
   std::vector<torch::nn::Module*> onlineModules() {
