@@ -4,7 +4,7 @@
 # which are the values below.
 
 device: cpu          # cpu | cuda (cuda needs a CUDA LibTorch and a GPU)
-precision: fp32      # fp32 | bf16 (convolutions of updates in bfloat16, fp32 weights; cpu only)
+precision: fp32      # fp32 | bf16 (convolutions and encoder-head Linear of updates in bfloat16, fp32 weights; cpu only)
 seed: 0              # [0, 2^30]
 threads: 2           # intra-op threads of the learner [1, 256]
 

@@ -45,6 +45,31 @@ class SacAgentPrecisionTest : public SacAgentTest,
 INSTANTIATE_TEST_SUITE_P(Precisions, SacAgentPrecisionTest, ::testing::Values("fp32", "bf16"),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
+TEST_F(SacAgentTest, RefusesAConfigWithAnUnknownPrecisionOrDevice) {
+  core::CoderConfig c = tinyConfig(1);
+  c.precision = "fp16";
+  try {
+    SacAgent agent(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'fp16' is not one of fp32, bf16"), std::string::npos)
+        << e.what();
+  }
+  c = tinyConfig(1);
+  c.device = "tpu";
+  EXPECT_THROW(SacAgent{c}, ConfigError);
+  c.device = "cuda";
+  c.precision = "bf16";
+  try {
+    SacAgent agent(c);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bf16 is implemented for device cpu only"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(SacAgentTest, Bf16ChangesTheArithmeticButNotTheLoss) {
   core::CoderConfig c = tinyConfig(6);
   SacAgent fp32(c);
