@@ -36,6 +36,8 @@
       <param name="demos" value="$(arg demos)"/>
       <param name="episodes" value="$(arg episodes)"/>
       <param name="seed" value="0"/>
+      <param name="actors" value="2"/>
+      <param name="actor_index" value="0"/>
       <param name="log_dir" value="$(arg run_dir)/arm0"/>
     </node>
   </group>
@@ -55,6 +57,8 @@
       <param name="demos" value="0"/>
       <param name="episodes" value="$(arg episodes)"/>
       <param name="seed" value="1"/>
+      <param name="actors" value="2"/>
+      <param name="actor_index" value="1"/>
       <param name="log_dir" value="$(arg run_dir)/arm1"/>
     </node>
   </group>

@@ -1,5 +1,6 @@
 #include "coder/core/training_loop.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -34,6 +35,11 @@ void LoopOptions::validate() const {
   }
   if (method == "bc" && demo_episodes < 1) {
     throw InvalidInput("method bc needs demo_episodes >= 1");
+  }
+  if (episode_id_stride < 1 || episode_id_offset >= episode_id_stride) {
+    throw InvalidInput("loop options: episode_id_offset (" + std::to_string(episode_id_offset) +
+                       ") must be below episode_id_stride (" + std::to_string(episode_id_stride) +
+                       "), which must be at least 1");
   }
 }
 
@@ -116,6 +122,13 @@ void TrainingLoop::run(LoopState* state) {
   if (state->finished) {
     return;
   }
+  // Past every stored episode (a resumed run's interrupted episode, another
+  // actor's, an earlier actor process's), then onto this loop's residue.
+  const std::uint64_t stride = options_.episode_id_stride;
+  std::uint64_t id = std::max<std::uint64_t>(
+      {state->next_episode_id, static_cast<std::uint64_t>(store_->maxEpisodeId()) + 1, 1});
+  id += (options_.episode_id_offset + stride - id % stride) % stride;
+  state->next_episode_id = static_cast<std::uint32_t>(id);
   if (options_.method != "rad") {
     collectDemos(state);
   }
@@ -144,7 +157,8 @@ void TrainingLoop::collectDemos(LoopState* state) {
   }
   while (state->demos_collected < options_.demo_episodes) {
     std::vector<Transition> episode;
-    const std::uint32_t id = state->next_episode_id++;
+    const std::uint32_t id = state->next_episode_id;
+    state->next_episode_id += options_.episode_id_stride;
     const EpisodeOutcome outcome = runner_.run(
         kDemoSeeds + options_.seed * kSeedStride +
             static_cast<std::uint64_t>(state->demos_collected),
@@ -200,7 +214,8 @@ void TrainingLoop::trainOnline(LoopState* state) {
   // An acting-only loop with episodes -1 runs until its Env stops it.
   const bool forever = !options_.learn && options_.episodes < 0;
   while (forever || state->episode < options_.episodes) {
-    const std::uint32_t id = state->next_episode_id++;
+    const std::uint32_t id = state->next_episode_id;
+    state->next_episode_id += options_.episode_id_stride;
     const EpisodeOutcome outcome = runner_.run(
         kTrainSeeds + options_.seed * kSeedStride + static_cast<std::uint64_t>(state->episode),
         [&](const std::vector<std::uint8_t>& obs) {

@@ -157,6 +157,7 @@ void ReplayBuffer::add(core::Transition t, std::uint64_t segment, Frame shared_o
   e.episode_id = t.episode_id;
   e.step = t.step;
   e.segment = segment;
+  max_episode_id_ = std::max(max_episode_id_, t.episode_id);
   if (t.is_demo) {
     ++demo_episodes_[t.episode_id];
     demos_.push_back(std::move(e));
@@ -359,6 +360,7 @@ ReplayCounts ReplayBuffer::counts() const {
   c.capacity = options_.capacity;
   c.disk_bytes = demo_log_.diskBytes() + online_log_.diskBytes();
   c.inserted_total = inserted_total_;
+  c.max_episode_id = max_episode_id_;
   return c;
 }
 

@@ -173,6 +173,7 @@ class RecordingStore : public core::TransitionStore {
   core::Batch sampleDemoFrames(std::size_t n, std::mt19937_64* rng) const override {
     return store_->sampleDemoFrames(n, rng);
   }
+  std::uint32_t maxEpisodeId() const override { return store_->maxEpisodeId(); }
   std::uint64_t demoEpisodes() const override { return store_->demoEpisodes(); }
   std::uint64_t demoTransitions() const override { return store_->demoTransitions(); }
   std::uint64_t size() const override { return store_->size(); }
@@ -199,6 +200,19 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
   int seed = 0;
   private_nh.param("seed", seed, 0);
   options_.seed = static_cast<std::uint64_t>(seed);
+  // Several actors into one replay buffer (train_scaleout.launch) take
+  // disjoint episode ids: actor k of n uses ids k modulo n.
+  int actors = 1;
+  int actor_index = 0;
+  private_nh.param("actors", actors, 1);
+  private_nh.param("actor_index", actor_index, 0);
+  if (actors < 1 || actor_index < 0 || actor_index >= actors) {
+    throw ConfigError("parameters " + private_nh.resolveName("actor_index") + " (" +
+                      std::to_string(actor_index) + ") and " + private_nh.resolveName("actors") +
+                      " (" + std::to_string(actors) + "): need 0 <= actor_index < actors");
+  }
+  options_.episode_id_stride = static_cast<std::uint32_t>(actors);
+  options_.episode_id_offset = static_cast<std::uint32_t>(actor_index);
   private_nh.param("episode_length", episode_length_, 50);
   private_nh.param("image_size", image_size_, 100);
   private_nh.param("image_timeout", image_timeout_, 10.0);

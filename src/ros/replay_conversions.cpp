@@ -98,6 +98,7 @@ coder::ReplayStats toMsg(const replay::ReplayCounts& c) {
   m.capacity = c.capacity;
   m.disk_bytes = c.disk_bytes;
   m.inserted_total = c.inserted_total;
+  m.max_episode_id = c.max_episode_id;
   return m;
 }
 

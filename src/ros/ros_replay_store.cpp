@@ -66,6 +66,7 @@ std::uint64_t RosReplayStore::size() const {
   const auto s = stats();
   return s.demo_transitions + s.online_transitions;
 }
+std::uint32_t RosReplayStore::maxEpisodeId() const { return stats().max_episode_id; }
 std::uint64_t RosReplayStore::insertedTotal() const { return stats().inserted_total; }
 
 }  // namespace bridge

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "coder/core/episode_runner.h"
@@ -118,6 +119,13 @@ class FakeStore : public TransitionStore {
     return n;
   }
   std::uint64_t size() const override { return all.size(); }
+  std::uint32_t maxEpisodeId() const override {
+    std::uint32_t m = 0;
+    for (const auto& t : all) {
+      m = std::max(m, t.episode_id);
+    }
+    return m;
+  }
   std::vector<Transition> all;
 };
 
@@ -240,6 +248,76 @@ TEST(TrainingLoop, ResumesWithoutRepeatingFinishedPhases) {
   TrainingLoop again(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
   again.run(&state);  // finished: nothing happens
   EXPECT_EQ(recorder.episodes["train"], 1);
+}
+
+// Episode ids of the stored transitions, in order of first appearance.
+std::vector<std::uint32_t> episodeIds(const FakeStore& store) {
+  std::vector<std::uint32_t> ids;
+  for (const auto& t : store.all) {
+    if (ids.empty() || ids.back() != t.episode_id) {
+      ids.push_back(t.episode_id);
+    }
+  }
+  return ids;
+}
+
+TEST(TrainingLoop, ARestartedActorNeverReusesAStoredEpisodeId) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopOptions o = options("coder");
+  o.learn = false;
+  o.episodes = 1;
+  o.final_eval_episodes = 0;
+  o.demo_episodes = 1;
+  {
+    TrainingLoop first(&env, &agent, &store, smallConfig(), o, &recorder);
+    LoopState state;
+    first.run(&state);
+  }
+  // A new actor process: a fresh LoopState, the same buffer, one more demo.
+  o.demo_episodes = 2;
+  TrainingLoop second(&env, &agent, &store, smallConfig(), o, &recorder);
+  LoopState state;
+  state.demos_collected = static_cast<int>(store.demoEpisodes());
+  second.run(&state);
+  EXPECT_EQ(episodeIds(store), (std::vector<std::uint32_t>{1, 2, 3, 4}));
+  // Had the second actor started again at id 1, the buffer would count 1 demo episode, not 2.
+  EXPECT_EQ(store.demoEpisodes(), 2U);
+}
+
+TEST(TrainingLoop, ActorsSharingABufferTakeDisjointEpisodeIds) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopOptions o = options("rad");
+  o.learn = false;
+  o.episodes = 2;
+  o.final_eval_episodes = 0;
+  o.episode_id_stride = 3;
+  o.episode_id_offset = 2;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
+  LoopState state;
+  loop.run(&state);
+  EXPECT_EQ(episodeIds(store), (std::vector<std::uint32_t>{2, 5}));
+  o.episode_id_offset = 1;
+  TrainingLoop other(&env, &agent, &store, smallConfig(), o, &recorder);
+  LoopState other_state;
+  other.run(&other_state);
+  EXPECT_EQ(episodeIds(store), (std::vector<std::uint32_t>{2, 5, 7, 10}));
+
+  o.episode_id_offset = 3;  // not below the stride
+  try {
+    TrainingLoop bad(&env, &agent, &store, smallConfig(), o, &recorder);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("episode_id_offset (3) must be below episode_id_stride (3)"),
+        std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TrainingLoop, ActingOnlyLoopCollectsDemosAndNeverLearns) {

@@ -175,6 +175,7 @@ TEST_F(ReplayBufferTest, ReloadRestoresExactlyWhatWasStored) {
   EXPECT_TRUE(reloaded.recoveryReport().empty());
   EXPECT_EQ(reloaded.counts().demo_transitions, 10U);
   EXPECT_EQ(reloaded.counts().online_transitions, 30U);
+  EXPECT_EQ(reloaded.maxEpisodeId(), 3U);  // new episodes of a restarted actor start above it
   const auto demos = reloaded.demos();
   for (std::size_t i = 0; i < demos.size(); ++i) {
     EXPECT_EQ(ReplayBuffer::encode(demos[i]), ReplayBuffer::encode(stored[i])) << i;

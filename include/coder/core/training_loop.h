@@ -31,6 +31,11 @@ struct LoopOptions {
   /// false: act only (an actor process feeding a separate learner): no
   /// pre-training, no updates, no behaviour cloning.
   bool learn = true;
+  /// Episode ids of this loop are episode_id_offset modulo episode_id_stride
+  /// (actor k of n acting into one replay buffer: offset k, stride n), and
+  /// above every id already in the store.
+  std::uint32_t episode_id_stride = 1;
+  std::uint32_t episode_id_offset = 0;
 
   /// @throws InvalidInput naming the field for an unknown method or a bad count.
   void validate() const;

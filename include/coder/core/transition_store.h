@@ -23,6 +23,10 @@ class TransitionStore {
   virtual std::uint64_t demoEpisodes() const = 0;
   virtual std::uint64_t demoTransitions() const = 0;
   virtual std::uint64_t size() const = 0;
+  /// The largest episode id among the stored transitions (0 when empty):
+  /// new episodes take ids above it, so that an actor that restarts, or a
+  /// second actor, never extends an episode already stored.
+  virtual std::uint32_t maxEpisodeId() const = 0;
 };
 
 }  // namespace core

@@ -36,6 +36,7 @@ struct ReplayCounts {
   std::uint64_t capacity = 0;
   std::uint64_t disk_bytes = 0;
   std::uint64_t inserted_total = 0;  ///< acknowledged since this buffer was opened
+  std::uint32_t max_episode_id = 0;  ///< largest episode id stored since it was opened
 };
 
 /// The durable replay buffer: demonstrations are kept forever, online
@@ -68,6 +69,7 @@ class ReplayBuffer : public core::TransitionStore {
   std::uint64_t demoEpisodes() const override { return counts().demo_episodes; }
   std::uint64_t demoTransitions() const override { return counts().demo_transitions; }
   std::uint64_t size() const override;
+  std::uint32_t maxEpisodeId() const override { return counts().max_episode_id; }
   const std::vector<std::string>& recoveryReport() const { return report_; }
 
   /// Image buffers held in memory (consecutive steps of an episode share
@@ -139,6 +141,7 @@ class ReplayBuffer : public core::TransitionStore {
   // only under both locks, so a holder of write_mutex_ may read it.
   std::map<EpisodeKey, OpenFrame> open_frames_;
   std::uint64_t inserted_total_ = 0;
+  std::uint32_t max_episode_id_ = 0;
 };
 
 }  // namespace replay

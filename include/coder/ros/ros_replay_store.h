@@ -42,6 +42,7 @@ class RosReplayStore : public core::TransitionStore {
   std::uint64_t demoEpisodes() const override;
   std::uint64_t demoTransitions() const override;
   std::uint64_t size() const override;
+  std::uint32_t maxEpisodeId() const override;
   /// Transitions acknowledged by the buffer since it was created.
   std::uint64_t insertedTotal() const;
 
