@@ -250,6 +250,26 @@ TEST(TrainingLoop, ResumesWithoutRepeatingFinishedPhases) {
   EXPECT_EQ(recorder.episodes["train"], 1);
 }
 
+// An acting-only loop (an actor process) of `episodes` training episodes.
+LoopOptions actingOptions(const std::string& method, int episodes) {
+  LoopOptions o = options(method);
+  o.learn = false;
+  o.episodes = episodes;
+  o.final_eval_episodes = 0;
+  return o;
+}
+
+// A fresh loop with a fresh state run to its end on `store`.
+void runFresh(FakeStore* store, const LoopOptions& o) {
+  FakeEnv env;
+  FakeAgent agent;
+  Recorder recorder;
+  TrainingLoop loop(&env, &agent, store, smallConfig(), o, &recorder);
+  LoopState state;
+  state.demos_collected = static_cast<int>(store->demoEpisodes());
+  loop.run(&state);
+}
+
 // Episode ids of the stored transitions, in order of first appearance.
 std::vector<std::uint32_t> episodeIds(const FakeStore& store) {
   std::vector<std::uint32_t> ids;
@@ -262,55 +282,32 @@ std::vector<std::uint32_t> episodeIds(const FakeStore& store) {
 }
 
 TEST(TrainingLoop, ARestartedActorNeverReusesAStoredEpisodeId) {
-  FakeEnv env;
-  FakeAgent agent;
   FakeStore store;
-  Recorder recorder;
-  LoopOptions o = options("coder");
-  o.learn = false;
-  o.episodes = 1;
-  o.final_eval_episodes = 0;
+  LoopOptions o = actingOptions("coder", 1);
   o.demo_episodes = 1;
-  {
-    TrainingLoop first(&env, &agent, &store, smallConfig(), o, &recorder);
-    LoopState state;
-    first.run(&state);
-  }
-  // A new actor process: a fresh LoopState, the same buffer, one more demo.
+  runFresh(&store, o);
+  // A new actor process (a fresh LoopState) on the same buffer, one more demo.
   o.demo_episodes = 2;
-  TrainingLoop second(&env, &agent, &store, smallConfig(), o, &recorder);
-  LoopState state;
-  state.demos_collected = static_cast<int>(store.demoEpisodes());
-  second.run(&state);
+  runFresh(&store, o);
   EXPECT_EQ(episodeIds(store), (std::vector<std::uint32_t>{1, 2, 3, 4}));
   // Had the second actor started again at id 1, the buffer would count 1 demo episode, not 2.
   EXPECT_EQ(store.demoEpisodes(), 2U);
 }
 
 TEST(TrainingLoop, ActorsSharingABufferTakeDisjointEpisodeIds) {
-  FakeEnv env;
-  FakeAgent agent;
   FakeStore store;
-  Recorder recorder;
-  LoopOptions o = options("rad");
-  o.learn = false;
-  o.episodes = 2;
-  o.final_eval_episodes = 0;
+  LoopOptions o = actingOptions("rad", 2);
   o.episode_id_stride = 3;
   o.episode_id_offset = 2;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
-  LoopState state;
-  loop.run(&state);
+  runFresh(&store, o);
   EXPECT_EQ(episodeIds(store), (std::vector<std::uint32_t>{2, 5}));
   o.episode_id_offset = 1;
-  TrainingLoop other(&env, &agent, &store, smallConfig(), o, &recorder);
-  LoopState other_state;
-  other.run(&other_state);
+  runFresh(&store, o);
   EXPECT_EQ(episodeIds(store), (std::vector<std::uint32_t>{2, 5, 7, 10}));
 
   o.episode_id_offset = 3;  // not below the stride
   try {
-    TrainingLoop bad(&env, &agent, &store, smallConfig(), o, &recorder);
+    runFresh(&store, o);
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_NE(
@@ -325,10 +322,7 @@ TEST(TrainingLoop, ActingOnlyLoopCollectsDemosAndNeverLearns) {
   FakeAgent agent;
   FakeStore store;
   Recorder recorder;
-  LoopOptions o = options("coder");
-  o.learn = false;
-  o.episodes = 0;  // demonstrations only
-  o.final_eval_episodes = 0;
+  LoopOptions o = actingOptions("coder", 0);  // demonstrations only
   TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
   LoopState state;
   loop.run(&state);
