@@ -13,7 +13,11 @@
 #include <functional>
 #include <mutex>
 
+#include "rostest_util.h"
+
 namespace {
+
+using coder::rostest_util::waitFor;
 
 const char* const kVideo = "/tmp/coder_rostest_camera.avi";
 
@@ -72,17 +76,6 @@ class Frames {
   ros::WallTime arrival_;
   ros::Subscriber image_, info_;
 };
-
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < deadline) {
-    if (condition()) {
-      return true;
-    }
-    ros::WallDuration(0.01).sleep();
-  }
-  return condition();
-}
 
 TEST(CameraNode, PublishesCroppedImagesAndSurvivesALostDevice) {
   ros::NodeHandle nh;

@@ -7,6 +7,8 @@
 #include <coder/Sample.h>
 #include <coder/Stats.h>
 
+#include "rostest_util.h"
+
 namespace {
 
 coder::Transition transition(std::uint32_t episode, std::uint32_t step, bool demo) {
@@ -105,9 +107,5 @@ TEST(ReplayBufferNode, DemoTopicFillsTheBuffer) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_replay_buffer_node");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return coder::rostest_util::runTests(argc, argv, "test_replay_buffer_node");
 }

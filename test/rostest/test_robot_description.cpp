@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 
+#include "rostest_util.h"
+
 namespace {
 
 // Vendor joint table: origin xyz and roll; each joint turns about its z axis.
@@ -76,9 +78,5 @@ TEST(RobotDescription, TfMatchesVendorKinematics) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_robot_description");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return coder::rostest_util::runTests(argc, argv, "test_robot_description");
 }

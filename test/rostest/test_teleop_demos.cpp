@@ -21,33 +21,16 @@
 #include <mutex>
 
 #include "coder/teleop/joystick_state.h"
+#include "rostest_util.h"
 
 namespace {
+
+using coder::rostest_util::sendJoystickEvent;
+using coder::rostest_util::waitFor;
 
 const char* const kDevice = "/tmp/coder_rostest_js_demos";
 
 using coder::teleop::JoystickEvent;
-
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < deadline && ros::ok()) {
-    if (condition()) {
-      return true;
-    }
-    ros::WallDuration(0.02).sleep();
-  }
-  return condition();
-}
-
-void send(int fd, std::uint8_t type, std::uint8_t number, std::int16_t value) {
-  JoystickEvent e;
-  e.type = type;
-  e.number = number;
-  e.value = value;
-  std::array<std::uint8_t, JoystickEvent::kSize> bytes{};
-  e.encode(bytes.data());
-  ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
-}
 
 class Episodes {
  public:
@@ -86,8 +69,8 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
   const int fd = ::open(kDevice, O_WRONLY);  // waits for the teleop node
   ASSERT_GE(fd, 0);
-  send(fd, JoystickEvent::kButton, 4, 1);     // hold LB
-  send(fd, JoystickEvent::kAxis, 1, -32767);  // forward
+  sendJoystickEvent(fd, JoystickEvent::kButton, 4, 1);     // hold LB
+  sendJoystickEvent(fd, JoystickEvent::kAxis, 1, -32767);  // forward
   // Start (the scene is set up) and B (the task is done), pressed and released
   // again and again: the actor may subscribe to teleop/command only after the
   // first presses, and presses before the episode starts do not count. Each
@@ -95,15 +78,15 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   coder::EpisodeResult r;
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60.0);
   while (!episodes.last(&r) && ros::WallTime::now() < deadline) {
-    send(fd, JoystickEvent::kButton, 7, 1);
-    send(fd, JoystickEvent::kButton, 1, 1);
+    sendJoystickEvent(fd, JoystickEvent::kButton, 7, 1);
+    sendJoystickEvent(fd, JoystickEvent::kButton, 1, 1);
     waitFor([] { return false; }, 0.25);
-    send(fd, JoystickEvent::kButton, 7, 0);
-    send(fd, JoystickEvent::kButton, 1, 0);
+    sendJoystickEvent(fd, JoystickEvent::kButton, 7, 0);
+    sendJoystickEvent(fd, JoystickEvent::kButton, 1, 0);
     waitFor([] { return false; }, 0.25);
   }
   ASSERT_TRUE(episodes.last(&r)) << "no demonstration episode was reported";
-  send(fd, JoystickEvent::kButton, 4, 0);
+  sendJoystickEvent(fd, JoystickEvent::kButton, 4, 0);
   EXPECT_EQ(r.steps, 10U);
   EXPECT_TRUE(r.success) << "the success press was not counted";
   EXPECT_GT(r.episode_return, 0.0F);

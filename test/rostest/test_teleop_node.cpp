@@ -21,8 +21,12 @@
 #include <vector>
 
 #include "coder/teleop/joystick_state.h"
+#include "rostest_util.h"
 
 namespace {
+
+using coder::rostest_util::sendJoystickEvent;
+using coder::rostest_util::waitFor;
 
 const char* const kDevice = "/tmp/coder_rostest_js0";
 
@@ -74,27 +78,6 @@ class Listener {
   ros::Subscriber state_, command_, joy_;
 };
 
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < deadline) {
-    if (condition()) {
-      return true;
-    }
-    ros::WallDuration(0.01).sleep();
-  }
-  return condition();
-}
-
-void send(int fd, std::uint8_t type, std::uint8_t number, std::int16_t value) {
-  JoystickEvent e;
-  e.type = type;
-  e.number = number;
-  e.value = value;
-  std::array<std::uint8_t, JoystickEvent::kSize> bytes{};
-  e.encode(bytes.data());
-  ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
-}
-
 TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
   ros::NodeHandle nh;
   Listener listen(nh);
@@ -108,11 +91,11 @@ TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
       << "no publisher on teleop/command";
   const double x0 = listen.state().ee_position.x;
 
-  send(fd, JoystickEvent::kButton, 4, 1);     // LB deadman
-  send(fd, JoystickEvent::kAxis, 1, -32767);  // left stick forward: +x
+  sendJoystickEvent(fd, JoystickEvent::kButton, 4, 1);     // LB deadman
+  sendJoystickEvent(fd, JoystickEvent::kAxis, 1, -32767);  // left stick forward: +x
   ASSERT_TRUE(waitFor([&] { return listen.state().ee_position.x > x0 + 0.04; }, 20.0))
       << "the arm did not move forward: x " << listen.state().ee_position.x << " from " << x0;
-  send(fd, JoystickEvent::kButton, 4, 0);  // release
+  sendJoystickEvent(fd, JoystickEvent::kButton, 4, 0);  // release
   ASSERT_TRUE(waitFor(
       [&] {
         const auto c = listen.commands();
@@ -134,7 +117,7 @@ TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
   const std::size_t released = listen.commands().size();
   EXPECT_EQ(released, commands.size());  // nothing more without the deadman
 
-  send(fd, JoystickEvent::kButton, 1, 1);  // B: success
+  sendJoystickEvent(fd, JoystickEvent::kButton, 1, 1);  // B: success
   ASSERT_TRUE(waitFor(
       [&] {
         const auto c = listen.commands();

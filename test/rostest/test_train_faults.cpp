@@ -19,7 +19,14 @@
 #include <mutex>
 #include <string>
 
+#include "rostest_util.h"
+
 namespace {
+
+// Polled at 20 Hz: some conditions call a service (one connection per call).
+bool waitFor(const std::function<bool()>& condition, double seconds) {
+  return coder::rostest_util::waitFor(condition, seconds, 0.05);
+}
 
 class Graph {
  public:
@@ -87,17 +94,6 @@ class Graph {
   bool saw_pretraining_ = false;
   ros::Subscriber policy_, stats_, episodes_;
 };
-
-bool waitFor(const std::function<bool()>& condition, double seconds) {
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < deadline && ros::ok()) {
-    if (condition()) {
-      return true;
-    }
-    ros::WallDuration(0.05).sleep();
-  }
-  return condition();
-}
 
 coder::ReplayStats replayStats() {
   coder::Stats srv;

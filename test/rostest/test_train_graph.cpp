@@ -13,6 +13,8 @@
 #include <fstream>
 #include <string>
 
+#include "rostest_util.h"
+
 namespace {
 
 std::atomic<std::uint64_t> g_policy_version{0};
@@ -77,9 +79,5 @@ TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_train_graph");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return coder::rostest_util::runTests(argc, argv, "test_train_graph");
 }

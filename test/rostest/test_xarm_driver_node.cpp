@@ -26,8 +26,11 @@
 #include "coder/xarm/client.h"
 #include "coder/xarm/commands.h"
 #include "coder/xarm/fake_controller.h"
+#include "rostest_util.h"
 
 namespace {
+
+using coder::rostest_util::step;
 
 using coder::xarm::ArmStateCode;
 using coder::xarm::FakeController;
@@ -68,17 +71,6 @@ class States {
   ros::WallTime arrival_;
   ros::Subscriber sub_;
 };
-
-coder::Step::Response step(float dx, float dy, float dz, float g, std::uint64_t sequence = 0) {
-  coder::Step srv;
-  srv.request.sequence = sequence;
-  srv.request.action.dx = dx;
-  srv.request.action.dy = dy;
-  srv.request.action.dz = dz;
-  srv.request.action.gripper = g;
-  EXPECT_TRUE(ros::service::call("xarm/step", srv));
-  return srv.response;
-}
 
 coder::ClearError::Response clearError() {
   coder::ClearError srv;

@@ -14,7 +14,11 @@
 #include <limits>
 #include <mutex>
 
+#include "rostest_util.h"
+
 namespace {
+
+using coder::rostest_util::step;
 
 class Images {
  public:
@@ -71,17 +75,6 @@ coder::Reset::Response reset(const std::string& task, std::int64_t seed) {
   srv.request.task = task;
   srv.request.seed = seed;
   EXPECT_TRUE(ros::service::call("xarm/reset", srv));
-  return srv.response;
-}
-
-coder::Step::Response step(float dx, float dy, float dz, float g, std::uint64_t sequence = 0) {
-  coder::Step srv;
-  srv.request.sequence = sequence;
-  srv.request.action.dx = dx;
-  srv.request.action.dy = dy;
-  srv.request.action.dz = dz;
-  srv.request.action.gripper = g;
-  EXPECT_TRUE(ros::service::call("xarm/step", srv));
   return srv.response;
 }
 
@@ -173,9 +166,5 @@ TEST(XarmSimNode, BadInputIsRefusedAndTheNodeStaysUp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_xarm_sim_node");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return coder::rostest_util::runTests(argc, argv, "test_xarm_sim_node");
 }
