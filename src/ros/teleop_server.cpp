@@ -88,17 +88,25 @@ void TeleopServer::act(const ros::WallTimerEvent&) {
   if (out.reset) {
     coder::Reset reset;
     reset.request.seed = -1;
-    if (!ros::service::call("xarm/reset", reset) || !reset.response.ok) {
-      ROS_WARN_STREAM("teleop: xarm/reset failed: " << reset.response.message);
+    try {
+      reset_.call(&reset);
+      if (!reset.response.ok) {
+        ROS_WARN_STREAM("teleop: xarm/reset refused: " << reset.response.message);
+      }
+    } catch (const Error& e) {
+      ROS_WARN_STREAM("teleop: " << e.what());
     }
   }
   if (out.send) {
     coder::Step step;
     step.request.action = toMsg(out.action);
-    if (!ros::service::call("xarm/step", step)) {
-      ROS_WARN_STREAM_THROTTLE(5.0, "teleop: xarm/step is not available");
-    } else if (!step.response.ok) {
-      ROS_WARN_STREAM_THROTTLE(1.0, "teleop: xarm/step refused: " << step.response.message);
+    try {
+      step_.call(&step);
+      if (!step.response.ok) {
+        ROS_WARN_STREAM_THROTTLE(1.0, "teleop: xarm/step refused: " << step.response.message);
+      }
+    } catch (const Error& e) {
+      ROS_WARN_STREAM_THROTTLE(5.0, "teleop: " << e.what());
     }
   }
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -25,6 +26,7 @@ class ServiceLink {
  public:
   /// @param name service name, resolved like ros::service::call's
   /// @param retry_s [s] how long a failing call is retried before it throws
+  ///        (0: one attempt; the next call reconnects)
   ServiceLink(std::string name, double retry_s) : name_(std::move(name)), retry_s_(retry_s) {}
 
   /// Calls the service, retrying as above.
@@ -47,8 +49,13 @@ class ServiceLink {
         throw Error("shutting down during a call to " + name_);
       }
       if (ros::WallTime::now() > deadline) {
-        throw Error(name_ + " did not answer for " + std::to_string(retry_s_) +
-                    " s: is its node running?");
+        std::ostringstream msg;
+        msg << name_ << " did not answer";
+        if (retry_s_ > 0.0) {
+          msg << " for " << retry_s_ << " s";
+        }
+        msg << ": is its node running?";
+        throw Error(msg.str());
       }
       ROS_WARN_STREAM_THROTTLE(5.0, name_ << " did not answer; reconnecting and retrying");
       ros::WallDuration(backoff).sleep();

@@ -1,9 +1,12 @@
 #pragma once
 
+#include <coder/Reset.h>
+#include <coder/Step.h>
 #include <ros/ros.h>
 
 #include <memory>
 
+#include "coder/ros/service_link.h"
 #include "coder/teleop/joystick_device.h"
 #include "coder/teleop/teleop.h"
 
@@ -35,6 +38,10 @@ class TeleopServer {
   ros::NodeHandle nh_;
   ros::Publisher joy_pub_, command_pub_;
   ros::WallTimer read_timer_, act_timer_;
+  // Persistent connections, one attempt per call: a joystick command is not
+  // worth repeating late, the next tick sends a fresh one.
+  ServiceLink<coder::Step> step_{"xarm/step", 0.0};
+  ServiceLink<coder::Reset> reset_{"xarm/reset", 0.0};
 };
 
 }  // namespace bridge
