@@ -1,6 +1,8 @@
 // coder_bench_learner: throughput of the learning core at the method's sizes
 // (2 cameras, 100 px images cropped to 84, batch 128). Prints one figure per
-// line; no assertion on time.
+// line; no assertion on time. Act latency is measured twice: the agent's
+// act() on the learner's threads, and an exported Policy on one thread, as
+// the actor node runs it.
 // Usage: coder_bench_learner [config.yaml] [--precision fp32|bf16]
 #include <algorithm>
 #include <chrono>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "coder/core/coder_config.h"
+#include "coder/learning/policy.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
 
@@ -119,6 +122,21 @@ int main(int argc, char** argv) {
   }
   std::sort(act_times.begin(), act_times.end());
 
+  // The actor node acts through an exported Policy on one thread.
+  coder::learning::Policy policy =
+      coder::learning::Policy::fromBytes(agent.exportPolicy(1), "the benchmark's agent");
+  coder::learning::TorchRuntime::configure(1);
+  std::vector<double> policy_times;
+  for (int i = 0; i < 20; ++i) {
+    policy.act(obs);
+  }
+  for (int i = 0; i < 500; ++i) {
+    const auto s = Clock::now();
+    policy.act(obs, i % 2 == 0);
+    policy_times.push_back(seconds(s, Clock::now()) * 1e3);
+  }
+  std::sort(policy_times.begin(), policy_times.end());
+
   std::printf("sac update (batch %d, %dx%dx%d): median %.1f ms, best %.1f ms\n",
               config.sac.batch_size, 3 * config.observation.cameras, config.observation.crop_size,
               config.observation.crop_size, 1e3 * update_times[update_times.size() / 2],
@@ -128,5 +146,7 @@ int main(int argc, char** argv) {
               config.pretrain.iterations, config.pretrain.iterations / pretrain_rate);
   std::printf("act latency: p50 %.2f ms, p99 %.2f ms\n", act_times[act_times.size() / 2],
               act_times[act_times.size() * 99 / 100]);
+  std::printf("policy act latency, 1 thread (the actor node): p50 %.2f ms, p99 %.2f ms\n",
+              policy_times[policy_times.size() / 2], policy_times[policy_times.size() * 99 / 100]);
   return 0;
 }
