@@ -22,6 +22,14 @@ void TorchRuntime::configure(int threads) {
 
 int TorchRuntime::threads() { return at::get_num_threads(); }
 
+bool TorchRuntime::nativeBf16() {
+#if defined(__x86_64__)
+  return __builtin_cpu_supports("avx512bf16") != 0 || __builtin_cpu_supports("amx-bf16") != 0;
+#else
+  return false;
+#endif
+}
+
 std::string TorchRuntime::describe() {
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   return "LibTorch " + std::to_string(TORCH_VERSION_MAJOR) + "." +
@@ -30,7 +38,8 @@ std::string TorchRuntime::describe() {
          (wait_policy != nullptr
               ? wait_policy
               : "default (spins; set OMP_WAIT_POLICY=PASSIVE when other processes share the "
-                "cores)");
+                "cores)") +
+         (nativeBf16() ? ", bf16 native" : ", bf16 emulated (precision bf16 would be slow)");
 }
 
 }  // namespace learning

@@ -12,6 +12,7 @@
 #include "coder/core/atomic_file.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
+#include "coder/learning/torch_runtime.h"
 
 namespace coder {
 namespace bridge {
@@ -30,6 +31,13 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   private_nh.param<std::string>("config", config_path,
                                 ros::package::getPath("coder") + "/config/coder.yaml");
   config_ = core::CoderConfig::load(config_path);
+  ROS_INFO_STREAM("learner: " << learning::TorchRuntime::describe() << ", precision "
+                              << config_.precision);
+  if (config_.precision == "bf16" && !learning::TorchRuntime::nativeBf16()) {
+    ROS_WARN_STREAM("learner: precision bf16 in " << config_path
+                                                  << ", but this CPU has no native bf16 "
+                                                     "(avx512_bf16 or AMX): fp32 is faster here");
+  }
   private_nh.param<std::string>("run_dir", run_dir_, "/tmp/coder_run");
   private_nh.param("demos", demos_, 10);
   private_nh.param("publish_every", publish_every_, 100);

@@ -287,6 +287,11 @@ int main(int argc, char** argv) {
       config.sac.updates_per_step = args.updates_per_step;
     }
     coder::learning::TorchRuntime::configure(config.threads);
+    if (config.precision == "bf16" && !coder::learning::TorchRuntime::nativeBf16()) {
+      std::fprintf(stderr,
+                   "coder_experiment: warning: precision bf16, but this CPU has no native bf16 "
+                   "(avx512_bf16 or AMX): fp32 is faster here\n");
+    }
     makeDirectories(args.run_dir);
 
     coder::core::LoopOptions options;

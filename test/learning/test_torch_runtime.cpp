@@ -17,8 +17,10 @@ TEST(TorchRuntime, SetsTheThreadCount) {
 TEST(TorchRuntime, RejectsZeroThreads) { EXPECT_THROW(TorchRuntime::configure(0), InvalidInput); }
 
 TEST(TorchRuntime, DescribesTheLibTorchBuild) {
-  EXPECT_NE(TorchRuntime::describe().find("LibTorch 1."), std::string::npos)
-      << TorchRuntime::describe();
+  const std::string d = TorchRuntime::describe();
+  EXPECT_NE(d.find("LibTorch 1."), std::string::npos) << d;
+  EXPECT_NE(d.find(TorchRuntime::nativeBf16() ? "bf16 native" : "bf16 emulated"), std::string::npos)
+      << d;
 }
 
 }  // namespace

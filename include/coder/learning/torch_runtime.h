@@ -16,7 +16,13 @@ struct TorchRuntime {
   /// Intra-op threads LibTorch uses now.
   static int threads();
 
-  /// One line: LibTorch version and whether it was built with CUDA.
+  /// Whether this CPU computes bfloat16 natively (avx512_bf16 or AMX), so
+  /// that `precision: bf16` is faster than fp32; elsewhere oneDNN emulates
+  /// bf16 and it is slower.
+  static bool nativeBf16();
+
+  /// One line: LibTorch version, whether it was built with CUDA, the OpenMP
+  /// wait policy and whether bf16 is native on this CPU.
   static std::string describe();
 };
 
