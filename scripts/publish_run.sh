@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Copies the logs of a coder_experiment run directory (not its checkpoints or
+# replay buffer) into docs/results/runs/<name>, and prints the summary line
+# docs/RESULTS.md tables are made from. A run without summary.yaml is still
+# running or was interrupted: its logs are copied as <name>_partial.
+# Usage: scripts/publish_run.sh <run dir> <name, e.g. pickup_coder_bf16_ups4_s0>
+set -euo pipefail
+run=${1:?usage: publish_run.sh <run dir> <name>}
+name=${2:?usage: publish_run.sh <run dir> <name>}
+root=$(cd "$(dirname "$0")/.." && pwd)
+[[ $name =~ ^[A-Za-z0-9_.-]+$ ]] || { echo "publish_run.sh: name '$name' may only hold letters, digits, '_', '.', '-'" >&2; exit 2; }
+[ -d "$run" ] || { echo "publish_run.sh: no run directory $run" >&2; exit 2; }
+[ -f "$run/command.txt" ] || { echo "publish_run.sh: $run has no command.txt: not a run directory" >&2; exit 2; }
+if [ ! -f "$run/summary.yaml" ]; then
+  name=${name}_partial
+fi
+dest=$root/docs/results/runs/$name
+mkdir -p "$dest"
+for f in command.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml; do
+  if [ -f "$run/$f" ]; then
+    cp "$run/$f" "$dest/"
+  fi
+done
+echo "copied to ${dest#"$root"/}"
+if [ -f "$dest/summary.yaml" ]; then
+  awk -F': ' '{ v[$1] = $2 } END {
+    printf "%s %s: %s/%s final, first success at episode %s (%.0f s), %s episodes in %.0f s, %s updates\n",
+      v["task"], v["method"], v["final_successes"], v["final_episodes"], v["first_success_episode"],
+      v["first_success_wall_time"], v["training_episodes"], v["wall_time"], v["updates"] }' "$dest/summary.yaml"
+else
+  echo "partial: evaluations so far (after_episode,successes,episodes,...):"
+  tail -n +2 "$dest/evals.csv"
+fi
