@@ -11,6 +11,8 @@
        doc="replay log, checkpoints and logs of this run"/>
   <arg name="config" default="$(find coder)/config/coder.yaml" doc="algorithm hyperparameters"/>
   <arg name="episodes" default="-1" doc="training episodes of the actor; -1 runs until stopped"/>
+  <arg name="precision" default="" doc="fp32 or bf16 (CPUs with avx512_bf16); empty: the config's"/>
+  <arg name="updates_per_step" default="-1" doc="SAC updates per environment step; -1: the config's"/>
 
   <group if="$(arg sim)">
     <include file="$(find coder)/launch/sim.launch">
@@ -34,6 +36,8 @@
     <param name="config" value="$(arg config)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
     <param name="demos" value="$(arg demos)"/>
+    <param name="precision" value="$(arg precision)"/>
+    <param name="updates_per_step" value="$(arg updates_per_step)"/>
   </node>
   <node name="actor" pkg="coder" type="actor" output="screen">
     <param name="task" value="$(arg task)"/>

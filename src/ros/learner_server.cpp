@@ -31,8 +31,29 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   private_nh.param<std::string>("config", config_path,
                                 ros::package::getPath("coder") + "/config/coder.yaml");
   config_ = core::CoderConfig::load(config_path);
+  // Overrides of the file for one run (train.launch precision:=, updates_per_step:=).
+  std::string precision;
+  private_nh.param<std::string>("precision", precision, "");
+  if (!precision.empty()) {
+    if (precision != "fp32" && precision != "bf16") {
+      throw ConfigError("parameter " + private_nh.resolveName("precision") + ": '" + precision +
+                        "' is not one of fp32, bf16 (or empty for the config's)");
+    }
+    config_.precision = precision;
+  }
+  double updates_per_step = -1.0;
+  private_nh.param("updates_per_step", updates_per_step, -1.0);
+  if (updates_per_step != -1.0) {
+    if (!(updates_per_step >= 0.0 && updates_per_step <= 1000.0)) {
+      throw ConfigError("parameter " + private_nh.resolveName("updates_per_step") + ": " +
+                        std::to_string(updates_per_step) +
+                        " is outside [0, 1000] (or -1 for the config's)");
+    }
+    config_.sac.updates_per_step = updates_per_step;
+  }
   ROS_INFO_STREAM("learner: " << learning::TorchRuntime::describe() << ", precision "
-                              << config_.precision);
+                              << config_.precision << ", " << config_.sac.updates_per_step
+                              << " updates per step");
   if (config_.precision == "bf16" && !learning::TorchRuntime::nativeBf16()) {
     ROS_WARN_STREAM("learner: precision bf16 in " << config_path
                                                   << ", but this CPU has no native bf16 "
