@@ -35,6 +35,10 @@ std::size_t DemoBag::importDemos(const std::string& path, replay::ReplayBuffer* 
     std::vector<core::Transition> episode;
     std::size_t index = 0;
     auto flush = [&] {
+      const std::uint32_t id = freshEpisodeId(episode.front().episode_id, buffer->maxEpisodeId());
+      for (auto& t : episode) {
+        t.episode_id = id;
+      }
       count += buffer->insert(episode);
       episode.clear();
     };

@@ -1,5 +1,7 @@
 #include "coder/ros/replay_server.h"
 
+#include "coder/ros/demo_bag.h"
+
 #include <string>
 
 #include "coder/core/error.h"
@@ -109,6 +111,13 @@ void ReplayServer::onDemo(const coder::Transition::ConstPtr& msg) {
     if (!t.is_demo) {
       throw InvalidInput("transition on replay/demo_transitions is not flagged is_demo");
     }
+    // A played episode keeps its id unless the buffer holds that id already
+    // (a bag played into a buffer with demos of its own).
+    std::uint32_t& id = demo_ids_[t.episode_id];
+    if (t.step == 0 || id == 0) {
+      id = DemoBag::freshEpisodeId(t.episode_id, buffer_->maxEpisodeId());
+    }
+    t.episode_id = id;
     buffer_->insert(std::vector<core::Transition>{std::move(t)});
   } catch (const Error& e) {
     ROS_ERROR_STREAM("replay/demo_transitions: dropped episode " << msg->episode_id << " step "

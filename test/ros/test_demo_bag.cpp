@@ -67,6 +67,28 @@ TEST_F(DemoBagTest, ExportedBagImportsIntoAnotherBuffer) {
   }
 }
 
+TEST_F(DemoBagTest, ImportedEpisodesNeverMergeWithStoredOnes) {
+  replay::ReplayBuffer source(options("a"));
+  for (std::uint32_t e = 1; e <= 2; ++e) {
+    for (std::uint32_t s = 0; s < 3; ++s) {
+      source.insert({demo(e, s, s == 2)});
+    }
+  }
+  const std::string bag = dir_ + "/demos.bag";
+  ASSERT_EQ(DemoBag::exportDemos(source, bag), 6U);
+  // A buffer with demos of its own, ids 1 and 5: bag episode 1 becomes 6,
+  // bag episode 2 becomes 7.
+  replay::ReplayBuffer target(options("b"));
+  target.insert({demo(1, 0, true), demo(5, 0, true)});
+  EXPECT_EQ(DemoBag::importDemos(bag, &target), 6U);
+  EXPECT_EQ(target.counts().demo_episodes, 4U);
+  EXPECT_EQ(target.maxEpisodeId(), 7U);
+  const auto back = target.demos();
+  ASSERT_EQ(back.size(), 8U);
+  EXPECT_EQ(back[2].episode_id, 6U);
+  EXPECT_EQ(back[7].episode_id, 7U);
+}
+
 TEST_F(DemoBagTest, InvalidMessagesAreNamedAndTheirEpisodeIsNotStored) {
   const std::string bag = dir_ + "/bad.bag";
   {

@@ -87,13 +87,16 @@ TEST(ReplayBufferNode, DemoTopicFillsTheBuffer) {
   ros::Publisher pub = nh.advertise<coder::Transition>("replay/demo_transitions", 10);
   ASSERT_TRUE(ros::service::waitForService("replay/stats", ros::Duration(20)));
   const std::uint64_t before = stats().demo_transitions;
+  const std::uint64_t episodes_before = stats().demo_episodes;
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20);
   while (pub.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) {
     ros::WallDuration(0.05).sleep();
   }
   ASSERT_GT(pub.getNumSubscribers(), 0U);
+  // Episode 1 is already stored (the test above): the played one is stored
+  // as a new episode, not merged into it.
   for (std::uint32_t s = 0; s < 4; ++s) {
-    pub.publish(transition(7, s, true));
+    pub.publish(transition(1, s, true));
   }
   coder::Transition not_demo = transition(8, 0, false);
   pub.publish(not_demo);  // refused: the topic is for demonstrations
@@ -101,6 +104,8 @@ TEST(ReplayBufferNode, DemoTopicFillsTheBuffer) {
     ros::WallDuration(0.05).sleep();
   }
   EXPECT_EQ(stats().demo_transitions, before + 4);
+  EXPECT_EQ(stats().demo_episodes, episodes_before + 1);
+  EXPECT_GE(stats().max_episode_id, 2U);
   EXPECT_EQ(stats().online_transitions, 2U);
 }
 

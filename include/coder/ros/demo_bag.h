@@ -20,10 +20,18 @@ class DemoBag {
   static std::size_t exportDemos(const replay::ReplayBuffer& buffer, const std::string& bag);
 
   /// Reads the demo transitions of a bag into `buffer`, one episode per
-  /// insert. @return the count. @throws Error naming the bag and message for
-  /// an unreadable bag or an invalid transition (nothing of that episode is
-  /// stored).
+  /// insert; an episode whose id the buffer already holds takes the next
+  /// free id (freshEpisodeId), so imported demos never merge with stored
+  /// episodes. @return the count. @throws Error naming the bag and message
+  /// for an unreadable bag or an invalid transition (nothing of that episode
+  /// is stored).
   static std::size_t importDemos(const std::string& bag, replay::ReplayBuffer* buffer);
+
+  /// The id an arriving episode `id` is stored under in a buffer whose
+  /// largest id is `stored_max`: its own when above, else stored_max + 1.
+  static std::uint32_t freshEpisodeId(std::uint32_t id, std::uint32_t stored_max) {
+    return id > stored_max ? id : stored_max + 1;
+  }
 };
 
 }  // namespace bridge

@@ -7,6 +7,7 @@
 #include <coder/Stats.h>
 #include <coder/Transition.h>
 
+#include <map>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -19,7 +20,8 @@ namespace bridge {
 /// The replay_buffer node's ROS interface over a ReplayBuffer: services
 /// replay/insert (answers after the data is durable), replay/sample,
 /// replay/stats, and the topic replay/demo_transitions, whose messages are
-/// stored as demonstrations (so `rosbag play` of a demo bag fills it).
+/// stored as demonstrations (so `rosbag play` of a demo bag fills it); an
+/// arriving episode whose id the buffer already holds takes the next free id.
 class ReplayServer {
  public:
   /// Reads ~directory, ~capacity, ~demo_fraction, ~image_size, ~channels,
@@ -40,6 +42,7 @@ class ReplayServer {
   std::mt19937_64 rng_;
   ros::ServiceServer insert_srv_, sample_srv_, stats_srv_;
   ros::Subscriber demo_sub_;
+  std::map<std::uint32_t, std::uint32_t> demo_ids_;  // topic episode id -> stored id
 };
 
 }  // namespace bridge
