@@ -9,6 +9,9 @@ set -euo pipefail
 ws=${1:?usage: bench_learner.sh <catkin workspace> [rounds]}
 rounds=${2:-3}
 export PATH=/usr/bin:/bin:$PATH
+# As the learner node runs (train.launch): OpenMP threads sleep instead of
+# spinning while they wait; both sides get the same policy.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 root=$(cd "$(dirname "$0")/.." && pwd)
 rate() { awk -F': ' '/^sac updates\/s/ {print $2}' <<<"$1"; }
 median() { sort -g | awk '{ v[NR] = $1 } END { printf "%.2f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
