@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/csv_log.h"
@@ -45,9 +46,10 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   private_nh.param("updates_per_step", updates_per_step, -1.0);
   if (updates_per_step != -1.0) {
     if (!(updates_per_step >= 0.0 && updates_per_step <= 1000.0)) {
-      throw ConfigError("parameter " + private_nh.resolveName("updates_per_step") + ": " +
-                        std::to_string(updates_per_step) +
-                        " is outside [0, 1000] (or -1 for the config's)");
+      std::ostringstream msg;
+      msg << "parameter " << private_nh.resolveName("updates_per_step") << ": " << updates_per_step
+          << " is outside [0, 1000] (or -1 for the config's)";
+      throw ConfigError(msg.str());
     }
     config_.sac.updates_per_step = updates_per_step;
   }

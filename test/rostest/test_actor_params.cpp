@@ -40,58 +40,43 @@ Outcome runNode(const std::string& binary, const std::string& name, const std::s
   return out;
 }
 
-Outcome runActor(const std::string& name, const std::string& args) {
-  return runNode("actor", name, args);
+// The node exited with status 1 and said `message`.
+void expectRefused(const Outcome& o, const std::string& message) {
+  EXPECT_EQ(o.status, 1) << o.output;
+  EXPECT_NE(o.output.find(message), std::string::npos) << "expected: " << message << "\n"
+                                                       << o.output;
 }
 
 TEST(ActorParams, UnknownRewardSourceIsRefusedNamingTheValues) {
-  const Outcome o = runActor("bad_reward", "_reward_source:=joystick");
-  EXPECT_EQ(o.status, 1) << o.output;
-  EXPECT_NE(o.output.find("parameter /bad_reward/reward_source: 'joystick' is not one of arm, "
-                          "teleop"),
-            std::string::npos)
-      << o.output;
+  expectRefused(runNode("actor", "bad_reward", "_reward_source:=joystick"),
+                "parameter /bad_reward/reward_source: 'joystick' is not one of arm, teleop");
 }
 
 TEST(ActorParams, UnknownDemoSourceIsRefusedNamingTheValues) {
-  const Outcome o = runActor("bad_demos", "_demo_source:=script");
-  EXPECT_EQ(o.status, 1) << o.output;
-  EXPECT_NE(
-      o.output.find("parameter /bad_demos/demo_source: 'script' is not one of expert, teleop"),
-      std::string::npos)
-      << o.output;
+  expectRefused(runNode("actor", "bad_demos", "_demo_source:=script"),
+                "parameter /bad_demos/demo_source: 'script' is not one of expert, teleop");
 }
 
 TEST(ActorParams, MissingPolicyFileIsNamed) {
-  const Outcome o = runActor("bad_policy", "_policy_file:=/nonexistent/coder_policy.pt");
-  EXPECT_EQ(o.status, 1) << o.output;
-  EXPECT_NE(o.output.find("/nonexistent/coder_policy.pt"), std::string::npos) << o.output;
+  expectRefused(runNode("actor", "bad_policy", "_policy_file:=/nonexistent/coder_policy.pt"),
+                "/nonexistent/coder_policy.pt");
 }
 
 TEST(ActorParams, ActorIndexOutsideTheActorsIsRefused) {
-  const Outcome o = runActor("bad_index", "_actors:=2 _actor_index:=2");
-  EXPECT_EQ(o.status, 1) << o.output;
-  EXPECT_NE(o.output.find("/bad_index/actor_index (2) and /bad_index/actors (2): need 0 <= "
-                          "actor_index < actors"),
-            std::string::npos)
-      << o.output;
+  expectRefused(runNode("actor", "bad_index", "_actors:=2 _actor_index:=2"),
+                "/bad_index/actor_index (2) and /bad_index/actors (2): need 0 <= actor_index < "
+                "actors");
 }
 
 TEST(LearnerParams, UnknownPrecisionIsRefusedNamingTheValues) {
-  const Outcome o = runNode("learner", "bad_precision", "_precision:=fp16 _run_dir:=/tmp/coder_lp");
-  EXPECT_EQ(o.status, 1) << o.output;
-  EXPECT_NE(o.output.find("parameter /bad_precision/precision: 'fp16' is not one of fp32, bf16"),
-            std::string::npos)
-      << o.output;
+  expectRefused(runNode("learner", "bad_precision", "_precision:=fp16 _run_dir:=/tmp/coder_lp"),
+                "parameter /bad_precision/precision: 'fp16' is not one of fp32, bf16");
 }
 
 TEST(LearnerParams, UpdatesPerStepOutOfRangeIsRefused) {
-  const Outcome o =
-      runNode("learner", "bad_updates", "_updates_per_step:=5000 _run_dir:=/tmp/coder_lp");
-  EXPECT_EQ(o.status, 1) << o.output;
-  EXPECT_NE(o.output.find("parameter /bad_updates/updates_per_step: 5000"), std::string::npos)
-      << o.output;
-  EXPECT_NE(o.output.find("is outside [0, 1000]"), std::string::npos) << o.output;
+  expectRefused(
+      runNode("learner", "bad_updates", "_updates_per_step:=5000 _run_dir:=/tmp/coder_lp"),
+      "parameter /bad_updates/updates_per_step: 5000 is outside [0, 1000]");
 }
 
 }  // namespace
