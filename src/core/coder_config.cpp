@@ -8,12 +8,26 @@ namespace core {
 
 CoderConfig CoderConfig::load(const std::string& path) { return parse(YamlReader::fromFile(path)); }
 
+void CoderConfig::validateDevice() const {
+  if (precision != "fp32" && precision != "bf16") {
+    throw ConfigError("precision: '" + precision + "' is not one of fp32, bf16");
+  }
+  if (device != "cpu" && device != "cuda") {
+    throw ConfigError("device: '" + device + "' is not one of cpu, cuda");
+  }
+  if (precision == "bf16" && device != "cpu") {
+    throw ConfigError("precision bf16 is implemented for device cpu only (device: " + device + ")");
+  }
+}
+
 CoderConfig CoderConfig::parse(const YamlReader& reader) {
   CoderConfig c;
   reader.readEnum("device", &c.device, {"cpu", "cuda"});
   reader.readEnum("precision", &c.precision, {"fp32", "bf16"});
-  if (c.precision == "bf16" && c.device != "cpu") {
-    throw ConfigError(reader.describe("precision") + ": bf16 is implemented for device cpu only");
+  try {
+    c.validateDevice();  // the values are known by now: only the combination is left
+  } catch (const ConfigError& e) {
+    throw ConfigError(reader.describe("precision") + ": " + e.what());
   }
   reader.read("seed", &c.seed, 0, 1 << 30);
   reader.read("threads", &c.threads, 1, 256);

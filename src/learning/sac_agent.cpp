@@ -75,17 +75,7 @@ struct SacAgent::Impl {
         image(config.observation.image_size),
         crop(config.observation.crop_size),
         rng(static_cast<std::uint64_t>(config.seed) * 7919U + 17U) {
-    // A config built in code bypasses CoderConfig::load's checks.
-    if (cfg.precision != "fp32" && cfg.precision != "bf16") {
-      throw ConfigError("precision: '" + cfg.precision + "' is not one of fp32, bf16");
-    }
-    if (cfg.device != "cpu" && cfg.device != "cuda") {
-      throw ConfigError("device: '" + cfg.device + "' is not one of cpu, cuda");
-    }
-    if (cfg.precision == "bf16" && cfg.device != "cpu") {
-      throw ConfigError(
-          "precision: bf16 is implemented for device cpu only (device: " + cfg.device + ")");
-    }
+    cfg.validateDevice();  // a config built in code has not been through load()
     if (cfg.device == "cuda") {
       if (!at::hasCUDA()) {
         throw ConfigError(

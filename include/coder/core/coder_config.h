@@ -78,9 +78,10 @@ struct AugmentationConfig {
 /// The whole algorithm: one set of hyperparameters for every task.
 struct CoderConfig {
   std::string device = "cpu";  ///< cpu | cuda
-  /// fp32 | bf16: bf16 runs the convolutions of updates, pre-training and
-  /// behaviour cloning in bfloat16 (CPU autocast through oneDNN, fast on CPUs
-  /// with avx512_bf16); weights, optimiser state, heads and acting stay fp32.
+  /// fp32 | bf16: bf16 runs the convolutions and the encoder heads' Linear of
+  /// updates, pre-training and behaviour cloning in bfloat16 (CPU autocast
+  /// through oneDNN, fast on CPUs with avx512_bf16); weights, optimiser state,
+  /// LayerNorms, the Q and policy MLPs and acting stay fp32.
   std::string precision = "fp32";
   int seed = 0;
   int threads = 2;  ///< intra-op threads of the learner
@@ -93,6 +94,11 @@ struct CoderConfig {
   BcConfig bc;
   ReplayConfig replay;
   AugmentationConfig augmentation;
+
+  /// The device and precision rules, for a config built or changed in code
+  /// (load() applies them too). @throws ConfigError for an unknown device or
+  /// precision, or bf16 on a device other than cpu.
+  void validateDevice() const;
 
   /// Loads a file like config/coder.yaml; absent keys keep the defaults.
   /// @throws ConfigError naming the file and key for unknown keys, wrong types,
