@@ -1,10 +1,14 @@
 # CoDER algorithm: one set of hyperparameters for every task, as in the paper.
 # Loaded by coder::CoderConfig::load; unknown keys and out-of-range values are
 # rejected with the file and key named. Absent keys keep the built-in defaults,
-# which are the values below.
+# which are the values below except two: the built-in CoderConfig is the plain
+# method in fp32 with 1 update per step; this file sets precision auto and
+# 4 updates per step, the protocol of docs/RESULTS.md.
 
 device: cpu          # cpu | cuda (cuda needs a CUDA LibTorch and a GPU)
-precision: fp32      # fp32 | bf16 (convolutions and encoder-head Linear of updates in bfloat16, fp32 weights; cpu only)
+precision: auto      # fp32 | bf16 | auto (bf16 where the CPU has native bf16, e.g. avx512_bf16, else fp32).
+                     # bf16: convolutions and encoder-head Linear of updates in bfloat16, fp32 weights,
+                     # policies act in bf16 (about 2x faster); cpu only
 seed: 0              # [0, 2^30]
 threads: 2           # intra-op threads of the learner [1, 256]
 
@@ -40,7 +44,8 @@ sac:
   encoder_tau: 0.05        # Polyak rate of the target encoder [0, 1]
   actor_update_every: 2    # [updates]
   target_update_every: 2   # [updates]
-  updates_per_step: 1      # update-to-data ratio (10 on the real robot in the paper)
+  updates_per_step: 4      # update-to-data ratio: pickup learned with 4, not with 1 (docs/RESULTS.md);
+                           # the paper used 10 on its robot
   warmup_steps: 0          # [env steps] of random actions; demos give the signal
 
 pretrain:

@@ -11,8 +11,8 @@
        doc="replay log, checkpoints and logs of this run"/>
   <arg name="config" default="$(find coder)/config/coder.yaml" doc="algorithm hyperparameters"/>
   <arg name="episodes" default="-1" doc="training episodes of the actor; -1 runs until stopped"/>
-  <arg name="precision" default="" doc="fp32 or bf16 (CPUs with avx512_bf16); empty: the config's"/>
-  <arg name="updates_per_step" default="-1" doc="SAC updates per environment step; -1: the config's"/>
+  <arg name="precision" default="" doc="fp32, bf16 (CPUs with avx512_bf16) or auto; empty: the config's (auto)"/>
+  <arg name="updates_per_step" default="-1" doc="SAC updates per environment step; -1: the config's (4)"/>
 
   <group if="$(arg sim)">
     <include file="$(find coder)/launch/sim.launch">

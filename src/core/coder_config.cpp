@@ -9,8 +9,8 @@ namespace core {
 CoderConfig CoderConfig::load(const std::string& path) { return parse(YamlReader::fromFile(path)); }
 
 void CoderConfig::validateDevice() const {
-  if (precision != "fp32" && precision != "bf16") {
-    throw ConfigError("precision: '" + precision + "' is not one of fp32, bf16");
+  if (precision != "fp32" && precision != "bf16" && precision != "auto") {
+    throw ConfigError("precision: '" + precision + "' is not one of fp32, bf16, auto");
   }
   if (device != "cpu" && device != "cuda") {
     throw ConfigError("device: '" + device + "' is not one of cpu, cuda");
@@ -23,7 +23,7 @@ void CoderConfig::validateDevice() const {
 CoderConfig CoderConfig::parse(const YamlReader& reader) {
   CoderConfig c;
   reader.readEnum("device", &c.device, {"cpu", "cuda"});
-  reader.readEnum("precision", &c.precision, {"fp32", "bf16"});
+  reader.readEnum("precision", &c.precision, {"fp32", "bf16", "auto"});
   try {
     c.validateDevice();  // the values are known by now: only the combination is left
   } catch (const ConfigError& e) {

@@ -85,7 +85,9 @@ ActorOutput ActorImpl::forward(const torch::Tensor& conv_features, bool sample) 
   torch::Tensor x = proj_->forward(conv_features);
   x = torch::relu(l1_->forward(x));
   x = torch::relu(l2_->forward(x));
-  auto chunks = l3_->forward(x).chunk(2, 1);
+  // The Gaussian and its tanh squashing in fp32 even when the layers ran in
+  // bf16 (a no-op for fp32 layers).
+  auto chunks = l3_->forward(x).to(torch::kFloat).chunk(2, 1);
   const torch::Tensor mean = chunks[0];
   torch::Tensor log_std = torch::tanh(chunks[1]);
   log_std = log_std_min_ + 0.5 * (log_std_max_ - log_std_min_) * (log_std + 1.0);

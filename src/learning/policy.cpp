@@ -17,7 +17,25 @@ struct Policy::Impl {
   ConvTrunk trunk{nullptr};
   Actor actor{nullptr};
   std::vector<std::uint8_t> crop;
+  std::string precision = "fp32";
 };
+
+namespace {
+
+// Stores the weights of a bf16 policy as bfloat16 once, so that acting reads
+// half the bytes and autocast has nothing left to cast. The LayerNorm stays
+// fp32: the encoder's output and everything after its Linear keep fp32 inputs.
+void storeAsBf16(ConvTrunkImpl* trunk, ActorImpl* actor) {
+  torch::NoGradGuard no_grad;
+  trunk->to(torch::kBFloat16);
+  for (auto& p : actor->named_parameters()) {
+    if (p.key().rfind("proj.norm.", 0) != 0) {
+      p.value().set_data(p.value().to(torch::kBFloat16));
+    }
+  }
+}
+
+}  // namespace
 
 Policy::Policy(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Policy::~Policy() = default;
@@ -27,6 +45,16 @@ Policy& Policy::operator=(Policy&& other) noexcept = default;
 Policy Policy::fromBytes(const std::vector<std::uint8_t>& bytes, const std::string& source) {
   torch::serialize::InputArchive archive = openArchive(bytes, source, kPolicyFormat);
   auto impl = std::make_unique<Impl>();
+  c10::IValue precision;
+  if (archive.try_read(kPolicyPrecisionKey, precision)) {
+    if (!precision.isString() ||
+        (precision.toStringRef() != "fp32" && precision.toStringRef() != "bf16")) {
+      throw Error(source + ": entry '" + kPolicyPrecisionKey + "' is " +
+                  (precision.isString() ? "'" + precision.toStringRef() + "'" : "not a string") +
+                  ", expected fp32 or bf16");
+    }
+    impl->precision = precision.toStringRef();
+  }
   readShape(&archive, &impl->cfg, source);
   try {
     c10::IValue version;
@@ -46,6 +74,9 @@ Policy Policy::fromBytes(const std::vector<std::uint8_t>& bytes, const std::stri
   }
   impl->trunk->eval();
   impl->actor->eval();
+  if (impl->precision == "bf16") {
+    storeAsBf16(impl->trunk.get(), impl->actor.get());
+  }
   return Policy(std::move(impl));
 }
 
@@ -68,7 +99,13 @@ std::array<float, 4> Policy::act(const std::vector<std::uint8_t>& obs, bool samp
   ImageCrop::center(obs.data(), 1, channels(), side, side, crop, m.crop.data());
   torch::NoGradGuard no_grad;
   const torch::Tensor x = imagesToTensor(&m.crop, 1, channels(), crop, torch::kCPU);
-  const ActorOutput out = m.actor->forward(m.trunk->forward(x), sample);
+  ActorOutput out;
+  if (m.precision == "bf16") {
+    Bf16Autocast bf16;
+    out = m.actor->forward(m.trunk->forward(x.to(torch::kBFloat16)), sample);
+  } else {
+    out = m.actor->forward(m.trunk->forward(x), sample);
+  }
   const torch::Tensor a = (sample ? out.pi : out.mu).contiguous();
   std::array<float, 4> action{};
   std::copy(a.data_ptr<float>(), a.data_ptr<float>() + 4, action.begin());
@@ -76,6 +113,7 @@ std::array<float, 4> Policy::act(const std::vector<std::uint8_t>& obs, bool samp
 }
 
 std::uint64_t Policy::version() const { return impl_->version; }
+const std::string& Policy::precision() const { return impl_->precision; }
 int Policy::imageSize() const { return impl_->cfg.observation.image_size; }
 int Policy::channels() const { return 3 * impl_->cfg.observation.cameras; }
 

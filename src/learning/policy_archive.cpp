@@ -111,6 +111,7 @@ std::vector<std::uint8_t> writePolicyArchive(const core::CoderConfig& config, Co
   archive.write("format", c10::IValue(std::string(kPolicyFormat)));
   archive.write("version", c10::IValue(static_cast<std::int64_t>(version)));
   writeShape(&archive, config);
+  archive.write(kPolicyPrecisionKey, c10::IValue(config.precision));
   torch::serialize::OutputArchive trunk_archive;
   trunk.save(trunk_archive);
   archive.write("trunk", trunk_archive);

@@ -16,6 +16,9 @@ namespace coder {
 namespace learning {
 
 constexpr const char* kPolicyFormat = "coder-policy-1";
+/// Optional policy entry: the precision the policy acts in ("fp32" when absent,
+/// as in files written before it existed).
+constexpr const char* kPolicyPrecisionKey = "act_precision";
 
 /// Network dimensions that a file must share with the agent loading it.
 void writeShape(torch::serialize::OutputArchive* archive, const core::CoderConfig& config);

@@ -14,6 +14,7 @@
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
 #include "coder/learning/image_crop.h"
+#include "coder/learning/torch_runtime.h"
 #include "networks.h"
 #include "policy_archive.h"
 
@@ -76,6 +77,7 @@ struct SacAgent::Impl {
         crop(config.observation.crop_size),
         rng(static_cast<std::uint64_t>(config.seed) * 7919U + 17U) {
     cfg.validateDevice();  // a config built in code has not been through load()
+    cfg.precision = TorchRuntime::resolvePrecision(cfg.precision, cfg.device);
     if (cfg.device == "cuda") {
       if (!at::hasCUDA()) {
         throw ConfigError(

@@ -30,6 +30,14 @@ bool TorchRuntime::nativeBf16() {
 #endif
 }
 
+std::string TorchRuntime::resolvePrecision(const std::string& precision,
+                                           const std::string& device) {
+  if (precision != "auto") {
+    return precision;
+  }
+  return device == "cpu" && nativeBf16() ? "bf16" : "fp32";
+}
+
 std::string TorchRuntime::describe() {
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   return "LibTorch " + std::to_string(TORCH_VERSION_MAJOR) + "." +

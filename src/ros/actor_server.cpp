@@ -31,6 +31,11 @@ std::uint64_t PolicyAgent::version() const {
   return version_;
 }
 
+std::string PolicyAgent::precision() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return policy_ ? policy_->precision() : std::string();
+}
+
 std::array<float, 4> PolicyAgent::act(const std::vector<std::uint8_t>& obs, bool eval) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!policy_) {
@@ -238,9 +243,9 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
     agent_.setPolicy(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), policy.version());
     options_.demo_episodes = 0;
     options_.episodes = 0;
-    ROS_INFO_STREAM("actor: evaluating " << policy_file_ << " (version " << policy.version()
-                                         << ") over " << options_.final_eval_episodes
-                                         << " episodes");
+    ROS_INFO_STREAM("actor: evaluating " << policy_file_ << " (version " << policy.version() << ", "
+                                         << policy.precision() << ") over "
+                                         << options_.final_eval_episodes << " episodes");
   }
   options_.validate();
   episode_pub_ = nh_.advertise<coder::EpisodeResult>("actor/episode", 10);
@@ -252,7 +257,8 @@ void ActorServer::onPolicy(const coder::PolicyWeights::ConstPtr& msg) {
   try {
     agent_.setPolicy(msg->data, msg->version);
     ROS_INFO_STREAM("actor: acting with policy version " << msg->version << " (" << msg->updates
-                                                         << " updates)");
+                                                         << " updates, acting in "
+                                                         << agent_.precision() << ")");
   } catch (const Error& e) {
     ROS_ERROR_STREAM("actor: ignoring policy version " << msg->version << ": " << e.what());
   }

@@ -36,9 +36,9 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   std::string precision;
   private_nh.param<std::string>("precision", precision, "");
   if (!precision.empty()) {
-    if (precision != "fp32" && precision != "bf16") {
+    if (precision != "fp32" && precision != "bf16" && precision != "auto") {
       throw ConfigError("parameter " + private_nh.resolveName("precision") + ": '" + precision +
-                        "' is not one of fp32, bf16 (or empty for the config's)");
+                        "' is not one of fp32, bf16, auto (or empty for the config's)");
     }
     config_.precision = precision;
   }
@@ -53,9 +53,11 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
     }
     config_.sac.updates_per_step = updates_per_step;
   }
+  const std::string asked = config_.precision;
+  config_.precision = learning::TorchRuntime::resolvePrecision(config_.precision, config_.device);
   ROS_INFO_STREAM("learner: " << learning::TorchRuntime::describe() << ", precision "
-                              << config_.precision << ", " << config_.sac.updates_per_step
-                              << " updates per step");
+                              << config_.precision << (asked == "auto" ? " (auto)" : "") << ", "
+                              << config_.sac.updates_per_step << " updates per step");
   if (config_.precision == "bf16" && !learning::TorchRuntime::nativeBf16()) {
     ROS_WARN_STREAM("learner: precision bf16 in " << config_path
                                                   << ", but this CPU has no native bf16 "

@@ -67,10 +67,13 @@ int main(int argc, char** argv) {
   if (!precision.empty()) {
     config.precision = precision;
   }
-  if (config.precision != "fp32" && config.precision != "bf16") {
-    std::fprintf(stderr, "--precision: '%s' is not one of fp32, bf16\n", config.precision.c_str());
+  if (config.precision != "fp32" && config.precision != "bf16" && config.precision != "auto") {
+    std::fprintf(stderr, "--precision: '%s' is not one of fp32, bf16, auto\n",
+                 config.precision.c_str());
     return 2;
   }
+  config.precision =
+      coder::learning::TorchRuntime::resolvePrecision(config.precision, config.device);
   std::printf("precision %s\n", config.precision.c_str());
   coder::learning::TorchRuntime::configure(config.threads);
   std::printf("%s, %d threads\n", coder::learning::TorchRuntime::describe().c_str(),
@@ -146,7 +149,8 @@ int main(int argc, char** argv) {
               config.pretrain.iterations, config.pretrain.iterations / pretrain_rate);
   std::printf("act latency: p50 %.2f ms, p99 %.2f ms\n", act_times[act_times.size() / 2],
               act_times[act_times.size() * 99 / 100]);
-  std::printf("policy act latency, 1 thread (the actor node): p50 %.2f ms, p99 %.2f ms\n",
-              policy_times[policy_times.size() / 2], policy_times[policy_times.size() * 99 / 100]);
+  std::printf("policy act latency, 1 thread (the actor node, %s): p50 %.2f ms, p99 %.2f ms\n",
+              policy.precision().c_str(), policy_times[policy_times.size() / 2],
+              policy_times[policy_times.size() * 99 / 100]);
   return 0;
 }

@@ -56,7 +56,7 @@ struct Args {
   std::fprintf(stderr,
                "coder_experiment: %s\nusage: coder_experiment --task T --method coder|rad|bc "
                "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--precision "
-               "fp32|bf16] [--updates-per-step X] [--run-dir D] "
+               "fp32|bf16|auto] [--updates-per-step X] [--run-dir D] "
                "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] "
                "[--config F]\n",
                why.c_str());
@@ -96,8 +96,8 @@ Args parse(int argc, char** argv) {
       a.augment = false;
     } else if (key == "--precision") {
       a.precision = value();
-      if (a.precision != "fp32" && a.precision != "bf16") {
-        usage("option --precision: '" + a.precision + "' is not one of fp32, bf16");
+      if (a.precision != "fp32" && a.precision != "bf16" && a.precision != "auto") {
+        usage("option --precision: '" + a.precision + "' is not one of fp32, bf16, auto");
       }
     } else if (key == "--updates-per-step") {
       const std::string v = value();
@@ -287,6 +287,8 @@ int main(int argc, char** argv) {
       config.sac.updates_per_step = args.updates_per_step;
     }
     coder::learning::TorchRuntime::configure(config.threads);
+    config.precision =
+        coder::learning::TorchRuntime::resolvePrecision(config.precision, config.device);
     if (config.precision == "bf16" && !coder::learning::TorchRuntime::nativeBf16()) {
       std::fprintf(stderr,
                    "coder_experiment: warning: precision bf16, but this CPU has no native bf16 "

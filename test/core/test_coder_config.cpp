@@ -30,6 +30,11 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(c.sac.alpha_beta1, 0.5);
   EXPECT_EQ(c.pretrain.iterations, 1600);
   EXPECT_EQ(c.replay.capacity, 100000);
+  // The protocol the results were measured with; the struct is plain fp32, 1.
+  EXPECT_EQ(c.precision, "auto");
+  EXPECT_DOUBLE_EQ(c.sac.updates_per_step, 4.0);
+  EXPECT_EQ(d.precision, "fp32");
+  EXPECT_DOUBLE_EQ(d.sac.updates_per_step, 1.0);
   // The file and the struct defaults must not drift apart.
   EXPECT_EQ(c.actor.hidden_dim, d.actor.hidden_dim);
   EXPECT_DOUBLE_EQ(c.sac.init_temperature, d.sac.init_temperature);
@@ -45,7 +50,7 @@ TEST(CoderConfig, RejectsOutOfRangeValues) {
   EXPECT_NE(errorOf("sac:\n  discount: 1.5\n").find("key 'sac.discount'"), std::string::npos);
   EXPECT_NE(errorOf("replay:\n  capacity: 0\n").find("key 'replay.capacity'"), std::string::npos);
   EXPECT_NE(errorOf("device: gpu\n").find("not one of: cpu, cuda"), std::string::npos);
-  EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16"), std::string::npos);
+  EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16, auto"), std::string::npos);
 }
 
 TEST(CoderConfig, RejectsInconsistentCombinations) {

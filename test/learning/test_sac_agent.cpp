@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <torch/serialize/input-archive.h>
+#include <torch/serialize/output-archive.h>
 
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
@@ -70,6 +72,18 @@ TEST_F(SacAgentTest, RefusesAConfigWithAnUnknownPrecisionOrDevice) {
   }
 }
 
+TEST_F(SacAgentTest, AutoPrecisionIsBf16OnlyOnACpuWithNativeBf16) {
+  core::CoderConfig c = tinyConfig(3);
+  c.precision = "auto";
+  SacAgent agent(c);
+  EXPECT_EQ(agent.config().precision, TorchRuntime::nativeBf16() ? "bf16" : "fp32");
+  Policy policy = Policy::fromBytes(agent.exportPolicy(1), "the auto agent's policy");
+  EXPECT_EQ(policy.precision(), agent.config().precision);
+  EXPECT_EQ(TorchRuntime::resolvePrecision("auto", "cuda"), "fp32");
+  EXPECT_EQ(TorchRuntime::resolvePrecision("fp32", "cpu"), "fp32");
+  EXPECT_EQ(TorchRuntime::resolvePrecision("bf16", "cpu"), "bf16");
+}
+
 TEST_F(SacAgentTest, Bf16ChangesTheArithmeticButNotTheLoss) {
   core::CoderConfig c = tinyConfig(6);
   SacAgent fp32(c);
@@ -104,6 +118,23 @@ TEST_P(SacAgentPrecisionTest, LearnsTheRewardedActionOnAPixelBandit) {
     correct += (agent.act(task.frame(r), true)[0] > 0.0F) == r ? 1 : 0;
   }
   EXPECT_GE(correct, 19);
+
+  // The exported policy acts in the learner's precision: exactly like the
+  // agent in fp32, within bf16 rounding of it in bf16, pointing the same way.
+  Policy policy = Policy::fromBytes(agent.exportPolicy(1), "the bandit's policy");
+  EXPECT_EQ(policy.precision(), GetParam());
+  for (int i = 0; i < 20; ++i) {
+    const auto obs = task.frame(i % 2 == 0);
+    const auto expected = agent.act(obs, true);
+    const auto got = policy.act(obs);
+    if (GetParam() == "fp32") {
+      EXPECT_EQ(got, expected);
+    }
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_NEAR(got[k], expected[k], 0.02) << "action " << k << ", frame " << i;
+    }
+    EXPECT_EQ(got[0] > 0.0F, expected[0] > 0.0F);
+  }
 }
 
 TEST_P(SacAgentPrecisionTest, ContrastivePretrainingLearnsToMatchCropsOfTheSameFrame) {
@@ -326,6 +357,25 @@ TEST_F(SacAgentTest, PolicyExportActsIdenticallyInAFreshProcess) {
   ASSERT_EQ(read, 5) << command;
   EXPECT_EQ(version, 42U);
   EXPECT_EQ(fresh, expected);
+}
+
+TEST_F(SacAgentTest, APolicyWithAnUnknownPrecisionIsRefusedNamingTheEntry) {
+  torch::serialize::OutputArchive archive;
+  archive.write("format", c10::IValue(std::string("coder-policy-1")));
+  archive.write("act_precision", c10::IValue(std::string("fp16")));
+  std::ostringstream out;
+  archive.save_to(out);
+  const std::string path = tempPath("fp16_policy.pt");
+  core::AtomicFile::write(path, out.str());
+  try {
+    Policy::fromFile(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": entry 'act_precision' is 'fp16', expected fp32 "
+                                                "or bf16"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(SacAgentTest, NanInABatchIsRefusedAndWeightsStayUntouched) {

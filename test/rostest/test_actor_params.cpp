@@ -70,7 +70,7 @@ TEST(ActorParams, ActorIndexOutsideTheActorsIsRefused) {
 
 TEST(LearnerParams, UnknownPrecisionIsRefusedNamingTheValues) {
   expectRefused(runNode("learner", "bad_precision", "_precision:=fp16 _run_dir:=/tmp/coder_lp"),
-                "parameter /bad_precision/precision: 'fp16' is not one of fp32, bf16");
+                "parameter /bad_precision/precision: 'fp16' is not one of fp32, bf16, auto");
 }
 
 TEST(LearnerParams, UpdatesPerStepOutOfRangeIsRefused) {

@@ -78,10 +78,10 @@ struct AugmentationConfig {
 /// The whole algorithm: one set of hyperparameters for every task.
 struct CoderConfig {
   std::string device = "cpu";  ///< cpu | cuda
-  /// fp32 | bf16: bf16 runs the convolutions and the encoder heads' Linear of
-  /// updates, pre-training and behaviour cloning in bfloat16 (CPU autocast
-  /// through oneDNN, fast on CPUs with avx512_bf16); weights, optimiser state,
-  /// LayerNorms, the Q and policy MLPs and acting stay fp32.
+  /// fp32 | bf16 | auto: bf16 runs convolutions and encoder-head Linears of updates,
+  /// pre-training and behaviour cloning in bfloat16 (CPU autocast via oneDNN; fp32
+  /// weights, LayerNorms and MLPs), and exported policies act in bf16; auto is bf16
+  /// where the CPU has native bf16 and the device is cpu, else fp32 (TorchRuntime).
   std::string precision = "fp32";
   int seed = 0;
   int threads = 2;  ///< intra-op threads of the learner

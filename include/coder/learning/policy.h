@@ -12,6 +12,12 @@ namespace learning {
 /// A deployed policy: the encoder convs and the actor exported by
 /// SacAgent::exportPolicy, acting deterministically (tanh of the mean) on the
 /// center crop. This is what an actor process loads.
+///
+/// A policy exported by a learner that trains in bf16 acts in bf16 too: its
+/// weights are stored as bfloat16 once at load, which halves the bytes each
+/// action reads (about 2x faster on one thread) and moves the action by about
+/// 1e-3 from the learner's own fp32 SacAgent::act. An fp32 export acts
+/// bit-for-bit like SacAgent::act.
 class Policy {
  public:
   /// @throws Error naming `source` when the bytes are corrupt or of another format.
@@ -29,6 +35,8 @@ class Policy {
   std::array<float, 4> act(const std::vector<std::uint8_t>& obs, bool sample = false);
 
   std::uint64_t version() const;
+  /// "fp32" or "bf16": the arithmetic act() runs in.
+  const std::string& precision() const;
   int imageSize() const;
   int channels() const;
 

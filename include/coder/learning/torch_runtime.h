@@ -21,6 +21,10 @@ struct TorchRuntime {
   /// bf16 and it is slower.
   static bool nativeBf16();
 
+  /// The precision a config's `precision` means on this machine: `auto` is
+  /// bf16 on device cpu when nativeBf16(), fp32 otherwise; fp32 and bf16 stay.
+  static std::string resolvePrecision(const std::string& precision, const std::string& device);
+
   /// One line: LibTorch version, whether it was built with CUDA, the OpenMP
   /// wait policy and whether bf16 is native on this CPU.
   static std::string describe();

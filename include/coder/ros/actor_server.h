@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <random>
+#include <string>
 
 #include "coder/core/agent.h"
 #include "coder/core/training_loop.h"
@@ -25,6 +26,8 @@ class PolicyAgent : public core::Agent {
   explicit PolicyAgent(std::uint64_t seed) : rng_(seed) {}
   void setPolicy(const std::vector<std::uint8_t>& bytes, std::uint64_t version);
   std::uint64_t version() const;
+  /// The arithmetic the current policy acts in ("fp32", "bf16"); empty before one arrives.
+  std::string precision() const;
 
   std::array<float, 4> act(const std::vector<std::uint8_t>& obs, bool eval) override;
   core::Metrics update(const core::Batch&) override;
