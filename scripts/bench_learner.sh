@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Runs coder_bench_learner in fp32 and in bf16 and the PyTorch baseline one
-# after the other on the same machine, ROUNDS times (default 3) in turn, and
-# prints each round's ratios, then `ratio: X` (coder's SAC updates/s with
-# config/coder.yaml over PyTorch's) and `ratio bf16: X` as the medians over
-# the rounds: on a shared machine one round's figures move by 20 %.
+# Runs coder_bench_learner in fp32 and with config/coder.yaml as shipped
+# (precision auto: bf16 on CPUs with native bf16, else fp32) and the PyTorch
+# baseline one after the other on the same machine, ROUNDS times (default 3)
+# in turn, and prints each round's ratios, then `ratio fp32: X` and, last,
+# `ratio: X` (coder's SAC updates/s with the shipped config over PyTorch's) as
+# the medians over the rounds: on a shared machine one round's figures move
+# by 20 %.
 # Usage: bench_learner.sh <catkin workspace> [rounds]
 set -euo pipefail
 ws=${1:?usage: bench_learner.sh <catkin workspace> [rounds]}
@@ -16,14 +18,14 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 rate() { awk -F': ' '/^sac updates\/s/ {print $2}' <<<"$1"; }
 median() { sort -g | awk '{ v[NR] = $1 } END { printf "%.2f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 ratios=""
-ratios_bf16=""
+ratios_fp32=""
 for round in $(seq 1 "$rounds"); do
-  echo "== round $round of $rounds: coder (LibTorch, C++), config/coder.yaml"
+  echo "== round $round of $rounds: coder (LibTorch, C++), config/coder.yaml in fp32"
+  fp32_out=$("$ws/devel/lib/coder/coder_bench_learner" "$root/config/coder.yaml" --precision fp32)
+  echo "$fp32_out"
+  echo "== coder, config/coder.yaml as shipped"
   coder_out=$("$ws/devel/lib/coder/coder_bench_learner" "$root/config/coder.yaml")
   echo "$coder_out"
-  echo "== coder, bf16"
-  bf16_out=$("$ws/devel/lib/coder/coder_bench_learner" "$root/config/coder.yaml" --precision bf16)
-  echo "$bf16_out"
   echo "== plain PyTorch (Debian python3-torch)"
   # The same glibc malloc tuning that coder applies in-process (TorchRuntime);
   # without it PyTorch's step times are several times slower here, which would
@@ -32,13 +34,14 @@ for round in $(seq 1 "$rounds"); do
     MALLOC_TOP_PAD_=268435456 /usr/bin/python3 "$root/scripts/bench_learner_python.py")
   echo "$py_out"
   c=$(rate "$coder_out")
-  b=$(rate "$bf16_out")
+  f=$(rate "$fp32_out")
   p=$(rate "$py_out")
   r=$(awk -v c="$c" -v p="$p" 'BEGIN { printf "%.2f", c / p }')
-  rb=$(awk -v b="$b" -v p="$p" 'BEGIN { printf "%.2f", b / p }')
-  echo "round $round: ratio $r, ratio bf16 $rb"
+  rf=$(awk -v f="$f" -v p="$p" 'BEGIN { printf "%.2f", f / p }')
+  echo "round $round: ratio $r ($(awk '/^precision/ {print $2}' <<<"$coder_out")), ratio fp32 $rf"
   ratios="$ratios$r"$'\n'
-  ratios_bf16="$ratios_bf16$rb"$'\n'
+  ratios_fp32="$ratios_fp32$rf"$'\n'
 done
+echo "shipped config: precision $(awk '/^precision/ {print $2}' <<<"$coder_out")"
+echo "ratio fp32: $(printf '%s' "$ratios_fp32" | median)"
 echo "ratio: $(printf '%s' "$ratios" | median)"
-echo "ratio bf16: $(printf '%s' "$ratios_bf16" | median)"
