@@ -158,6 +158,8 @@ void ReplayBuffer::add(core::Transition t, std::uint64_t segment, Frame shared_o
   e.step = t.step;
   e.segment = segment;
   max_episode_id_ = std::max(max_episode_id_, t.episode_id);
+  std::uint32_t& last = last_step_[key];
+  last = std::max(last, t.step);
   if (t.is_demo) {
     ++demo_episodes_[t.episode_id];
     demos_.push_back(std::move(e));
@@ -190,6 +192,7 @@ void ReplayBuffer::evict() {
     const Entry& oldest = online_.front();
     auto episode = online_episodes_.find(oldest.episode_id);
     if (--episode->second == 0) {
+      last_step_.erase({false, oldest.episode_id});
       online_episodes_.erase(episode);
     }
     --online_segment_live_[oldest.segment];
@@ -268,6 +271,16 @@ std::size_t ReplayBuffer::insert(std::vector<core::Transition>&& transitions) {
     }
   }
   std::lock_guard<std::mutex> write_lock(write_mutex_);
+  std::size_t skipped = 0;
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    const auto last = last_step_.find({transitions[i].is_demo, transitions[i].episode_id});
+    if (last != last_step_.end() && transitions[i].step <= last->second) {
+      ++skipped;
+    } else if (skipped > 0) {
+      transitions[i - skipped] = std::move(transitions[i]);
+    }
+  }
+  transitions.resize(transitions.size() - skipped);
   const std::uint64_t demo_segment = appendRecords(transitions, true, &demo_log_);
   const std::uint64_t online_segment = appendRecords(transitions, false, &online_log_);
   std::unique_lock<std::shared_mutex> lock(mutex_);
@@ -276,6 +289,7 @@ std::size_t ReplayBuffer::insert(std::vector<core::Transition>&& transitions) {
     add(std::move(t), segment);
   }
   inserted_total_ += transitions.size();
+  duplicates_skipped_ += skipped;
   evict();
   return transitions.size();
 }
@@ -361,6 +375,7 @@ ReplayCounts ReplayBuffer::counts() const {
   c.disk_bytes = demo_log_.diskBytes() + online_log_.diskBytes();
   c.inserted_total = inserted_total_;
   c.max_episode_id = max_episode_id_;
+  c.duplicates_skipped = duplicates_skipped_;
   return c;
 }
 

@@ -67,8 +67,14 @@ bool ReplayServer::insert(coder::Insert::Request& req, coder::Insert::Response& 
                            "; nothing was stored");
       }
     }
+    const std::size_t sent = transitions.size();
     res.stored = buffer_->insert(std::move(transitions));
     res.ok = true;
+    if (res.stored < sent) {
+      ROS_WARN_STREAM("replay/insert: " << sent - res.stored << " of " << sent
+                                        << " transitions were stored before (a request sent "
+                                           "again after a restart); not stored twice");
+    }
   } catch (const Error& e) {
     res.ok = false;
     res.stored = 0;

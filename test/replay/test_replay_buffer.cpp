@@ -125,6 +125,38 @@ TEST_F(ReplayBufferTest, EvictionRemovesOldestOnlineAndNeverDemos) {
   EXPECT_EQ(reloaded.counts().online_transitions, 10U);
 }
 
+TEST_F(ReplayBufferTest, ARequestResentAfterARestartIsNotStoredTwice) {
+  const std::vector<core::Transition> request{chainedStep(3, 0, false), chainedStep(3, 1, false)};
+  {
+    ReplayBuffer buffer(options());
+    EXPECT_EQ(buffer.insert(request), 2U);
+  }
+  // The node restarted after storing the request but before answering it:
+  // the client sends it again.
+  ReplayBuffer buffer(options());
+  EXPECT_EQ(buffer.insert(request), 0U);
+  EXPECT_EQ(buffer.counts().online_transitions, 2U);
+  EXPECT_EQ(buffer.counts().duplicates_skipped, 2U);
+  // Only what was stored before is skipped; the episode goes on.
+  EXPECT_EQ(buffer.insert({chainedStep(3, 1, false), chainedStep(3, 2, false)}), 1U);
+  EXPECT_EQ(buffer.counts().online_transitions, 3U);
+  EXPECT_EQ(buffer.counts().duplicates_skipped, 3U);
+  // Demo steps of the same episode id (an intervention) are another stream.
+  EXPECT_EQ(buffer.insert({chainedStep(3, 0, true)}), 1U);
+  EXPECT_EQ(buffer.counts().demo_transitions, 1U);
+  EXPECT_EQ(ReplayBuffer(options()).counts().online_transitions, 3U);
+}
+
+TEST_F(ReplayBufferTest, AnEvictedEpisodeIsForgotten) {
+  ReplayOptions o = options();
+  o.capacity = 2;
+  ReplayBuffer buffer(o);
+  buffer.insert({chainedStep(1, 0, false), chainedStep(1, 1, false)});
+  buffer.insert({chainedStep(2, 0, false), chainedStep(2, 1, false)});  // evicts episode 1
+  EXPECT_EQ(buffer.insert({chainedStep(1, 1, false)}), 1U);
+  EXPECT_EQ(buffer.counts().duplicates_skipped, 0U);
+}
+
 TEST_F(ReplayBufferTest, CreatesMissingParentDirectories) {
   ReplayOptions o = options();
   o.directory = dir_ + "/run/a/replay";

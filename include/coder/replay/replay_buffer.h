@@ -35,8 +35,9 @@ struct ReplayCounts {
   std::uint64_t online_episodes = 0;
   std::uint64_t capacity = 0;
   std::uint64_t disk_bytes = 0;
-  std::uint64_t inserted_total = 0;  ///< acknowledged since this buffer was opened
-  std::uint32_t max_episode_id = 0;  ///< largest episode id stored since it was opened
+  std::uint64_t inserted_total = 0;      ///< acknowledged since this buffer was opened
+  std::uint32_t max_episode_id = 0;      ///< largest episode id stored since it was opened
+  std::uint64_t duplicates_skipped = 0;  ///< re-sent transitions not stored again, since opened
 };
 
 /// The durable replay buffer: demonstrations are kept forever, online
@@ -51,8 +52,12 @@ class ReplayBuffer : public core::TransitionStore {
   explicit ReplayBuffer(ReplayOptions options);
 
   /// Validates every transition first (nothing is stored if one is invalid),
-  /// then stores all durably. @return the number stored.
-  /// @throws InvalidInput naming the index and field of the first bad one.
+  /// then stores all durably. A transition whose episode (demo or online)
+  /// already holds its step or a later one is one stored before: a request
+  /// re-sent after the buffer restarted between storing and answering it. It
+  /// is not stored again (counts().duplicates_skipped). @return the number
+  /// newly stored. @throws InvalidInput naming the index and field of the
+  /// first bad one.
   std::size_t insert(const std::vector<core::Transition>& transitions) override;
   /// As above, keeping the transitions' image buffers instead of copying them.
   std::size_t insert(std::vector<core::Transition>&& transitions);
@@ -140,7 +145,11 @@ class ReplayBuffer : public core::TransitionStore {
   // Per episode still open, for frame sharing in memory and on disk. Changed
   // only under both locks, so a holder of write_mutex_ may read it.
   std::map<EpisodeKey, OpenFrame> open_frames_;
+  // Last step stored per episode with transitions in memory, to recognise a
+  // re-sent request. Changed only under both locks.
+  std::map<EpisodeKey, std::uint32_t> last_step_;
   std::uint64_t inserted_total_ = 0;
+  std::uint64_t duplicates_skipped_ = 0;
   std::uint32_t max_episode_id_ = 0;
 };
 
