@@ -43,7 +43,7 @@ Policy::Policy(Policy&& other) noexcept = default;
 Policy& Policy::operator=(Policy&& other) noexcept = default;
 
 Policy Policy::fromBytes(const std::vector<std::uint8_t>& bytes, const std::string& source) {
-  torch::serialize::InputArchive archive = openArchive(bytes, source, kPolicyFormat);
+  torch::serialize::InputArchive archive = openArchive(bytes, source, kPolicyFormat, torch::kCPU);
   auto impl = std::make_unique<Impl>();
   c10::IValue precision;
   if (archive.try_read(kPolicyPrecisionKey, precision)) {

@@ -88,16 +88,18 @@ void readShape(torch::serialize::InputArchive* archive, core::CoderConfig* confi
   }
 }
 
-torch::serialize::InputArchive openArchive(const std::string& path, const char* format) {
+torch::serialize::InputArchive openArchive(const std::string& path, const char* format,
+                                           const torch::Device& device) {
   const std::string data = core::AtomicFile::read(path);
-  return openArchive(std::vector<std::uint8_t>(data.begin(), data.end()), path, format);
+  return openArchive(std::vector<std::uint8_t>(data.begin(), data.end()), path, format, device);
 }
 
 torch::serialize::InputArchive openArchive(const std::vector<std::uint8_t>& bytes,
-                                           const std::string& source, const char* format) {
+                                           const std::string& source, const char* format,
+                                           const torch::Device& device) {
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    archive.load_from(reinterpret_cast<const char*>(bytes.data()), bytes.size(), device);
   } catch (const c10::Error& e) {
     throw Error(source + ": corrupt or not a coder file (" + std::to_string(bytes.size()) +
                 " bytes): " + e.what_without_backtrace());

@@ -31,11 +31,15 @@ void checkShape(torch::serialize::InputArchive* archive, const core::CoderConfig
 void readShape(torch::serialize::InputArchive* archive, core::CoderConfig* config,
                const std::string& source);
 
-/// Loads a file or bytes and checks its format tag.
+/// Loads a file or bytes and checks its format tag. Every tensor is mapped
+/// onto `device`, whichever device wrote it: a checkpoint saved by a CUDA
+/// learner resumes on a CPU one, and its policies load in CPU actors.
 /// @throws Error naming `source`: unreadable, corrupt, or another format.
-torch::serialize::InputArchive openArchive(const std::string& path, const char* format);
+torch::serialize::InputArchive openArchive(const std::string& path, const char* format,
+                                           const torch::Device& device);
 torch::serialize::InputArchive openArchive(const std::vector<std::uint8_t>& bytes,
-                                           const std::string& source, const char* format);
+                                           const std::string& source, const char* format,
+                                           const torch::Device& device);
 
 std::vector<std::uint8_t> writePolicyArchive(const core::CoderConfig& config, ConvTrunkImpl& trunk,
                                              ActorImpl& actor, std::uint64_t version);

@@ -461,7 +461,7 @@ void SacAgent::save(const std::string& path) const {
 
 void SacAgent::load(const std::string& path) {
   Impl& m = *impl_;
-  torch::serialize::InputArchive archive = openArchive(path, kCheckpointFormat);
+  torch::serialize::InputArchive archive = openArchive(path, kCheckpointFormat, m.device);
   checkShape(&archive, m.cfg, path);
   try {
     const auto modules = m.namedModules();
