@@ -5,6 +5,7 @@
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
 #include "coder/learning/image_crop.h"
+#include "coder/learning/torch_runtime.h"
 #include "networks.h"
 #include "policy_archive.h"
 
@@ -53,7 +54,10 @@ Policy Policy::fromBytes(const std::vector<std::uint8_t>& bytes, const std::stri
                   (precision.isString() ? "'" + precision.toStringRef() + "'" : "not a string") +
                   ", expected fp32 or bf16");
     }
-    impl->precision = precision.toStringRef();
+    // Emulated bf16 would be slower than fp32: the weights are fp32 masters
+    // either way, so a CPU without native bf16 acts in fp32.
+    impl->precision =
+        precision.toStringRef() == "bf16" && TorchRuntime::nativeBf16() ? "bf16" : "fp32";
   }
   readShape(&archive, &impl->cfg, source);
   try {

@@ -119,15 +119,16 @@ TEST_P(SacAgentPrecisionTest, LearnsTheRewardedActionOnAPixelBandit) {
   }
   EXPECT_GE(correct, 19);
 
-  // The exported policy acts in the learner's precision: exactly like the
-  // agent in fp32, within bf16 rounding of it in bf16, pointing the same way.
+  // The exported policy acts in the learner's precision (bf16 only where it
+  // is native): exactly like the agent in fp32, within bf16 rounding of it in
+  // bf16, pointing the same way.
   Policy policy = Policy::fromBytes(agent.exportPolicy(1), "the bandit's policy");
-  EXPECT_EQ(policy.precision(), GetParam());
+  EXPECT_EQ(policy.precision(), TorchRuntime::nativeBf16() ? GetParam() : "fp32");
   for (int i = 0; i < 20; ++i) {
     const auto obs = task.frame(i % 2 == 0);
     const auto expected = agent.act(obs, true);
     const auto got = policy.act(obs);
-    if (GetParam() == "fp32") {
+    if (policy.precision() == "fp32") {
       EXPECT_EQ(got, expected);
     }
     for (int k = 0; k < 4; ++k) {

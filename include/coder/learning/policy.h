@@ -13,11 +13,12 @@ namespace learning {
 /// SacAgent::exportPolicy, acting deterministically (tanh of the mean) on the
 /// center crop. This is what an actor process loads.
 ///
-/// A policy exported by a learner that trains in bf16 acts in bf16 too: its
-/// weights are stored as bfloat16 once at load, which halves the bytes each
-/// action reads (about 2x faster on one thread) and moves the action by about
-/// 1e-3 from the learner's own fp32 SacAgent::act. An fp32 export acts
-/// bit-for-bit like SacAgent::act.
+/// A policy exported by a learner that trains in bf16 acts in bf16 too, on a
+/// CPU with native bf16 (elsewhere in fp32): its weights are stored as
+/// bfloat16 once at load, which halves the bytes each action reads (about 2x
+/// faster on one thread) and moves the action by about 1e-3 from the
+/// learner's own fp32 SacAgent::act. An fp32 export acts bit-for-bit like
+/// SacAgent::act.
 class Policy {
  public:
   /// @throws Error naming `source` when the bytes are corrupt or of another format.
