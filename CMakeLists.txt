@@ -142,8 +142,8 @@ target_link_libraries(coder_teleop PUBLIC coder_core)
 add_executable(coder_policy_act src/tools/policy_act.cpp)
 target_link_libraries(coder_policy_act coder_learning)
 add_executable(coder_sim_view src/tools/sim_view.cpp)
-target_link_libraries(coder_sim_view coder_sim opencv_core opencv_imgproc opencv_imgcodecs
-  opencv_videoio)
+target_link_libraries(coder_sim_view coder_sim coder_learning opencv_core opencv_imgproc
+  opencv_imgcodecs opencv_videoio)
 target_compile_definitions(coder_sim_view PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(coder_experiment src/tools/experiment.cpp)
 target_link_libraries(coder_experiment coder_learning coder_replay coder_sim)

@@ -3,7 +3,7 @@
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after its first checkpoint resumes without repeating
 # its demonstrations or pre-training; bad --precision / --updates-per-step
-# values are refused.
+# values are refused; coder_sim_view replays a run's checkpoint.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -25,7 +25,7 @@ refused() {
   [ "$status" -eq 2 ] || fail "$* exited with $status, expected 2"
   grep -qF -- "$expected" <<<"$out" || fail "$*: no '$expected' in: $out"
 }
-refused "option --precision: 'fp16' is not one of fp32, bf16" --precision fp16
+refused "option --precision: 'fp16' is not one of fp32, bf16, auto" --precision fp16
 refused "option --updates-per-step: 'many' is not a number" --updates-per-step many
 refused "option --updates-per-step: 500 is outside [0, 100]" --updates-per-step 500
 
@@ -66,4 +66,19 @@ if grep -qE '^\[ *[0-9]+ s\] (pretrain|demo) ' "$dir.resumed.log"; then
 fi
 grep -q "^training_episodes: 6$" "$dir/summary.yaml" || fail "resume: did not reach 6 episodes"
 echo "ok: resumed after SIGKILL"
-echo "3 passed, 0 failed"
+
+# coder_sim_view acts with a run's checkpoint and draws what the cameras saw.
+view=$(dirname "$exe")/coder_sim_view
+out=$("$view" --task reach --seed 3 --checkpoint "$scratch/coder/checkpoint.pt" \
+  --config "$src/test/data/smoke_coder.yaml" --out "$scratch/view" 2>&1) ||
+  fail "sim_view with a checkpoint: $out"
+grep -q "^task reach seed 3 policy $scratch/coder/checkpoint.pt: .* after 50 steps" <<<"$out" ||
+  fail "sim_view: unexpected output: $out"
+[ -s "$scratch/view.png" ] || fail "sim_view: no contact sheet"
+status=0
+out=$("$view" --task reach --policy "$scratch/no_such_policy.pt" --out "$scratch/v2" 2>&1) ||
+  status=$?
+[ "$status" -eq 1 ] && grep -qF "$scratch/no_such_policy.pt" <<<"$out" ||
+  fail "sim_view with a missing policy file: status $status, output: $out"
+echo "ok: sim_view replays a checkpoint"
+echo "4 passed, 0 failed"

@@ -1,20 +1,29 @@
 // coder_sim_view: runs one simulated episode and saves what the agent sees.
-// Usage: coder_sim_view --task pickup [--seed 0] [--policy expert|random]
+// Usage: coder_sim_view --task pickup [--seed 0] [--policy expert|random|<policy.pt>]
+//                       [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]
 //                       [--out docs/sim_pickup] [--every 5] [--scale 3]
 // Writes <out>.png (a contact sheet: both cameras side by side, every Nth
-// step) and <out>.avi (every step), and prints the episode's outcome.
+// step) and <out>.avi (every step), and prints the episode's outcome. A
+// policy file (as the learner publishes it) or a training checkpoint acts
+// deterministically, as in evaluation episodes.
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "coder/core/coder_config.h"
+#include "coder/learning/policy.h"
+#include "coder/learning/sac_agent.h"
+#include "coder/learning/torch_runtime.h"
 #include "coder/sim/xarm_sim.h"
 
 namespace {
@@ -45,6 +54,8 @@ int main(int argc, char** argv) {
   std::string policy = "expert";
   std::string out = "sim_view";
   std::string root = CODER_SOURCE_DIR;
+  std::string checkpoint;
+  std::string config_path = std::string(CODER_SOURCE_DIR) + "/config/coder.yaml";
   std::uint64_t seed = 0;
   int every = 5;
   int scale = 3;
@@ -65,17 +76,31 @@ int main(int argc, char** argv) {
       scale = std::max(1, std::stoi(value));
     } else if (key == "--root") {
       root = value;
+    } else if (key == "--checkpoint") {
+      checkpoint = value;
+    } else if (key == "--config") {
+      config_path = value;
     } else {
       std::fprintf(stderr, "coder_sim_view: unknown option %s\n", key.c_str());
       return 2;
     }
   }
-  if (policy != "expert" && policy != "random") {
-    std::fprintf(stderr, "coder_sim_view: --policy must be expert or random, got %s\n",
-                 policy.c_str());
-    return 2;
-  }
   try {
+    // A trained actor: an exported policy file or a checkpoint's agent.
+    std::unique_ptr<coder::learning::Policy> trained_policy;
+    std::unique_ptr<coder::learning::SacAgent> agent;
+    if (!checkpoint.empty()) {
+      coder::core::CoderConfig config = coder::core::CoderConfig::load(config_path);
+      config.precision = "fp32";  // acting is fp32 in the learner either way
+      coder::learning::TorchRuntime::configure(1);
+      agent = std::make_unique<coder::learning::SacAgent>(config);
+      agent->load(checkpoint);
+      policy = checkpoint;
+    } else if (policy != "expert" && policy != "random") {
+      coder::learning::TorchRuntime::configure(1);
+      trained_policy =
+          std::make_unique<coder::learning::Policy>(coder::learning::Policy::fromFile(policy));
+    }
     auto sim = coder::sim::XarmSim::fromPackage(root, task);
     sim->reset(seed);
     const int side = sim->config().image_size;
@@ -85,9 +110,16 @@ int main(int argc, char** argv) {
     coder::sim::SimStep result;
     bool success = false;
     while (!result.done) {
-      const coder::core::Action a = policy == "expert"
-                                        ? sim->expertAction()
-                                        : coder::core::Action{u(rng), u(rng), u(rng), u(rng)};
+      coder::core::Action a;
+      if (agent || trained_policy) {
+        const std::array<float, 4> act =
+            agent ? agent->act(sim->observation(), true) : trained_policy->act(sim->observation());
+        a = coder::core::Action{act[0], act[1], act[2], act[3]};
+      } else if (policy == "expert") {
+        a = sim->expertAction();
+      } else {
+        a = coder::core::Action{u(rng), u(rng), u(rng), u(rng)};
+      }
       result = sim->step(a);
       success = success || result.success;
       frames.push_back(sideBySide(sim->observation(), side, scale));
