@@ -1,0 +1,16 @@
+task: move
+method: coder
+demos: 10
+pretrain: true
+augmentation: true
+precision: bf16
+updates_per_step: 4
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 16000
+final_successes: 0
+final_episodes: 30
+first_success_episode: -1
+first_success_wall_time: -1
+wall_time: 4695.04
