@@ -3,7 +3,7 @@
 //
 //   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
-//                    [--run-dir runs/pickup_coder_s0]
+//                    [--demo-fraction 0.5] [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
 //                    [--config config/coder.yaml] [--checkpoint-every 5]
 //
@@ -44,6 +44,7 @@ struct Args {
   bool augment = true;
   std::string precision;           // empty: the config's
   double updates_per_step = -1.0;  // negative: the config's
+  double demo_fraction = -1.0;     // negative: the config's
   std::string run_dir;
   int eval_every = 10;
   int eval_episodes = 10;
@@ -56,7 +57,7 @@ struct Args {
   std::fprintf(stderr,
                "coder_experiment: %s\nusage: coder_experiment --task T --method coder|rad|bc "
                "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--precision "
-               "fp32|bf16|auto] [--updates-per-step X] [--run-dir D] "
+               "fp32|bf16|auto] [--updates-per-step X] [--demo-fraction F] [--run-dir D] "
                "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] "
                "[--config F]\n",
                why.c_str());
@@ -99,6 +100,16 @@ Args parse(int argc, char** argv) {
       if (a.precision != "fp32" && a.precision != "bf16" && a.precision != "auto") {
         usage("option --precision: '" + a.precision + "' is not one of fp32, bf16, auto");
       }
+    } else if (key == "--demo-fraction") {
+      const std::string v = value();
+      try {
+        a.demo_fraction = std::stod(v);
+      } catch (const std::exception&) {
+        usage("option --demo-fraction: '" + v + "' is not a number");
+      }
+      if (!(a.demo_fraction >= 0.0 && a.demo_fraction <= 1.0)) {
+        usage("option --demo-fraction: " + v + " is outside [0, 1]");
+      }
     } else if (key == "--updates-per-step") {
       const std::string v = value();
       try {
@@ -132,10 +143,13 @@ Args parse(int argc, char** argv) {
   if (a.run_dir.empty()) {
     char ups[32];
     std::snprintf(ups, sizeof(ups), "_ups%g", a.updates_per_step);
+    char df[32];
+    std::snprintf(df, sizeof(df), "_df%g", a.demo_fraction);
     a.run_dir = "runs/" + a.task + "_" + a.method + "_d" + std::to_string(a.demos) +
                 (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") +
                 (a.precision.empty() ? "" : "_" + a.precision) +
-                (a.updates_per_step < 0.0 ? "" : ups) + "_s" + std::to_string(a.seed);
+                (a.updates_per_step < 0.0 ? "" : ups) + (a.demo_fraction < 0.0 ? "" : df) + "_s" +
+                std::to_string(a.seed);
   }
   return a;
 }
@@ -286,6 +300,9 @@ int main(int argc, char** argv) {
     if (args.updates_per_step >= 0.0) {
       config.sac.updates_per_step = args.updates_per_step;
     }
+    if (args.demo_fraction >= 0.0) {
+      config.replay.demo_fraction = args.demo_fraction;
+    }
     coder::learning::TorchRuntime::configure(config.threads);
     config.precision =
         coder::learning::TorchRuntime::resolvePrecision(config.precision, config.device);
@@ -352,7 +369,8 @@ int main(int argc, char** argv) {
               << "\npretrain: " << (options.pretrain ? "true" : "false")
               << "\naugmentation: " << (args.augment ? "true" : "false")
               << "\nprecision: " << config.precision
-              << "\nupdates_per_step: " << config.sac.updates_per_step << "\nseed: " << args.seed
+              << "\nupdates_per_step: " << config.sac.updates_per_step
+              << "\ndemo_fraction: " << config.replay.demo_fraction << "\nseed: " << args.seed
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
               << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
