@@ -67,11 +67,12 @@ SimArmServer::SimArmServer(ros::NodeHandle nh, ros::NodeHandle private_nh) {
   shoulder_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_shoulder/camera_info", 1);
   gripper_pub_ = nh.advertise<sensor_msgs::Image>("camera_gripper/image_raw", 1);
   gripper_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("camera_gripper/camera_info", 1);
-  step_srv_ = nh.advertiseService("xarm/step", &SimArmServer::step, this);
   reset_srv_ = nh.advertiseService("xarm/reset", &SimArmServer::reset, this);
   stop_srv_ = nh.advertiseService("xarm/stop", &SimArmServer::stop, this);
   clear_srv_ = nh.advertiseService("xarm/clear_error", &SimArmServer::clearError, this);
   expert_srv_ = nh.advertiseService("xarm/expert", &SimArmServer::expert, this);
+  // Last: clients wait for xarm/step, and then every other service is there.
+  step_srv_ = nh.advertiseService("xarm/step", &SimArmServer::step, this);
   publishAll(false);
   ROS_INFO_STREAM("xarm_sim: task " << task_ << ", seed " << seed << ", "
                                     << sim_->config().image_size << " px cameras");

@@ -61,10 +61,11 @@ XarmDriverServer::XarmDriverServer(ros::NodeHandle nh, ros::NodeHandle private_n
 
   state_pub_ = nh.advertise<coder::ArmState>("xarm/state", 1, true);
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 1);
-  step_srv_ = nh.advertiseService("xarm/step", &XarmDriverServer::step, this);
   reset_srv_ = nh.advertiseService("xarm/reset", &XarmDriverServer::reset, this);
   stop_srv_ = nh.advertiseService("xarm/stop", &XarmDriverServer::stop, this);
   clear_srv_ = nh.advertiseService("xarm/clear_error", &XarmDriverServer::clearError, this);
+  // Last: clients wait for xarm/step, and then every other service is there.
+  step_srv_ = nh.advertiseService("xarm/step", &XarmDriverServer::step, this);
   timer_ = nh.createWallTimer(ros::WallDuration(1.0 / rate), &XarmDriverServer::publish, this);
   ROS_INFO_STREAM("xarm_driver: ready");
 }

@@ -82,6 +82,7 @@ class XarmDriverNode : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(30)));
+    ASSERT_TRUE(ros::service::waitForService("xarm/reset", ros::Duration(30)));
     coder::Reset reset;
     ASSERT_TRUE(ros::service::call("xarm/reset", reset));
     if (!reset.response.ok) {  // a previous test left the arm stopped
