@@ -1,0 +1,17 @@
+task: move
+method: coder
+demos: 10
+pretrain: true
+augmentation: true
+precision: bf16
+updates_per_step: 4
+demo_fraction: 0.5
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 16000
+final_successes: 18
+final_episodes: 30
+first_success_episode: 20
+first_success_wall_time: 1781.12
+wall_time: 4523.51
