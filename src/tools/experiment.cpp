@@ -81,6 +81,22 @@ Args parse(int argc, char** argv) {
         usage("option " + key + ": '" + v + "' is not a number");
       }
     };
+    // The next argument as a real number in [lo, hi].
+    auto realIn = [&](double lo, double hi) {
+      const std::string v = value();
+      double x = 0.0;
+      try {
+        x = std::stod(v);
+      } catch (const std::exception&) {
+        usage("option " + key + ": '" + v + "' is not a number");
+      }
+      if (!(x >= lo && x <= hi)) {
+        char range[64];
+        std::snprintf(range, sizeof(range), "[%g, %g]", lo, hi);
+        usage("option " + key + ": " + v + " is outside " + range);
+      }
+      return x;
+    };
     if (key == "--task") {
       a.task = value();
     } else if (key == "--method") {
@@ -101,25 +117,9 @@ Args parse(int argc, char** argv) {
         usage("option --precision: '" + a.precision + "' is not one of fp32, bf16, auto");
       }
     } else if (key == "--demo-fraction") {
-      const std::string v = value();
-      try {
-        a.demo_fraction = std::stod(v);
-      } catch (const std::exception&) {
-        usage("option --demo-fraction: '" + v + "' is not a number");
-      }
-      if (!(a.demo_fraction >= 0.0 && a.demo_fraction <= 1.0)) {
-        usage("option --demo-fraction: " + v + " is outside [0, 1]");
-      }
+      a.demo_fraction = realIn(0.0, 1.0);
     } else if (key == "--updates-per-step") {
-      const std::string v = value();
-      try {
-        a.updates_per_step = std::stod(v);
-      } catch (const std::exception&) {
-        usage("option --updates-per-step: '" + v + "' is not a number");
-      }
-      if (!(a.updates_per_step >= 0.0 && a.updates_per_step <= 100.0)) {
-        usage("option --updates-per-step: " + v + " is outside [0, 100]");
-      }
+      a.updates_per_step = realIn(0.0, 100.0);
     } else if (key == "--run-dir") {
       a.run_dir = value();
     } else if (key == "--eval-every") {
