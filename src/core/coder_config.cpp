@@ -8,9 +8,17 @@ namespace core {
 
 CoderConfig CoderConfig::load(const std::string& path) { return parse(YamlReader::fromFile(path)); }
 
+std::string CoderConfig::precisionError(const std::string& value) {
+  if (value == "fp32" || value == "bf16" || value == "auto") {
+    return "";
+  }
+  return "'" + value + "' is not one of fp32, bf16, auto";
+}
+
 void CoderConfig::validateDevice() const {
-  if (precision != "fp32" && precision != "bf16" && precision != "auto") {
-    throw ConfigError("precision: '" + precision + "' is not one of fp32, bf16, auto");
+  const std::string error = precisionError(precision);
+  if (!error.empty()) {
+    throw ConfigError("precision: " + error);
   }
   if (device != "cpu" && device != "cuda") {
     throw ConfigError("device: '" + device + "' is not one of cpu, cuda");

@@ -38,6 +38,14 @@ std::string TorchRuntime::resolvePrecision(const std::string& precision,
   return device == "cpu" && nativeBf16() ? "bf16" : "fp32";
 }
 
+std::string TorchRuntime::precisionWarning(const std::string& precision) {
+  if (precision != "bf16" || nativeBf16()) {
+    return "";
+  }
+  return "precision bf16, but this CPU has no native bf16 (avx512_bf16 or AMX): fp32 is "
+         "faster here";
+}
+
 std::string TorchRuntime::describe() {
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
   return "LibTorch " + std::to_string(TORCH_VERSION_MAJOR) + "." +

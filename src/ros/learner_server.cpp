@@ -36,9 +36,10 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   std::string precision;
   private_nh.param<std::string>("precision", precision, "");
   if (!precision.empty()) {
-    if (precision != "fp32" && precision != "bf16" && precision != "auto") {
-      throw ConfigError("parameter " + private_nh.resolveName("precision") + ": '" + precision +
-                        "' is not one of fp32, bf16, auto (or empty for the config's)");
+    const std::string error = core::CoderConfig::precisionError(precision);
+    if (!error.empty()) {
+      throw ConfigError("parameter " + private_nh.resolveName("precision") + ": " + error +
+                        " (or empty for the config's)");
     }
     config_.precision = precision;
   }
@@ -58,10 +59,9 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   ROS_INFO_STREAM("learner: " << learning::TorchRuntime::describe() << ", precision "
                               << config_.precision << (asked == "auto" ? " (auto)" : "") << ", "
                               << config_.sac.updates_per_step << " updates per step");
-  if (config_.precision == "bf16" && !learning::TorchRuntime::nativeBf16()) {
-    ROS_WARN_STREAM("learner: precision bf16 in " << config_path
-                                                  << ", but this CPU has no native bf16 "
-                                                     "(avx512_bf16 or AMX): fp32 is faster here");
+  const std::string warning = learning::TorchRuntime::precisionWarning(config_.precision);
+  if (!warning.empty()) {
+    ROS_WARN_STREAM("learner: " << warning << " (config " << config_path << ")");
   }
   private_nh.param<std::string>("run_dir", run_dir_, "/tmp/coder_run");
   private_nh.param("demos", demos_, 10);

@@ -67,9 +67,9 @@ int main(int argc, char** argv) {
   if (!precision.empty()) {
     config.precision = precision;
   }
-  if (config.precision != "fp32" && config.precision != "bf16" && config.precision != "auto") {
-    std::fprintf(stderr, "--precision: '%s' is not one of fp32, bf16, auto\n",
-                 config.precision.c_str());
+  const std::string error = coder::core::CoderConfig::precisionError(config.precision);
+  if (!error.empty()) {
+    std::fprintf(stderr, "--precision: %s\n", error.c_str());
     return 2;
   }
   config.precision =

@@ -113,8 +113,9 @@ Args parse(int argc, char** argv) {
       a.augment = false;
     } else if (key == "--precision") {
       a.precision = value();
-      if (a.precision != "fp32" && a.precision != "bf16" && a.precision != "auto") {
-        usage("option --precision: '" + a.precision + "' is not one of fp32, bf16, auto");
+      const std::string error = coder::core::CoderConfig::precisionError(a.precision);
+      if (!error.empty()) {
+        usage("option --precision: " + error);
       }
     } else if (key == "--demo-fraction") {
       a.demo_fraction = realIn(0.0, 1.0);
@@ -306,10 +307,9 @@ int main(int argc, char** argv) {
     coder::learning::TorchRuntime::configure(config.threads);
     config.precision =
         coder::learning::TorchRuntime::resolvePrecision(config.precision, config.device);
-    if (config.precision == "bf16" && !coder::learning::TorchRuntime::nativeBf16()) {
-      std::fprintf(stderr,
-                   "coder_experiment: warning: precision bf16, but this CPU has no native bf16 "
-                   "(avx512_bf16 or AMX): fp32 is faster here\n");
+    const std::string warning = coder::learning::TorchRuntime::precisionWarning(config.precision);
+    if (!warning.empty()) {
+      std::fprintf(stderr, "coder_experiment: warning: %s\n", warning.c_str());
     }
     makeDirectories(args.run_dir);
 

@@ -53,6 +53,22 @@ TEST(CoderConfig, RejectsOutOfRangeValues) {
   EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16, auto"), std::string::npos);
 }
 
+TEST(CoderConfig, ChecksPrecisionValuesInOnePlace) {
+  for (const char* ok : {"fp32", "bf16", "auto"}) {
+    EXPECT_EQ(CoderConfig::precisionError(ok), "") << ok;
+  }
+  EXPECT_EQ(CoderConfig::precisionError("fp16"), "'fp16' is not one of fp32, bf16, auto");
+  EXPECT_EQ(CoderConfig::precisionError(""), "'' is not one of fp32, bf16, auto");
+  CoderConfig c;
+  c.precision = "BF16";  // case matters, as in the config file
+  try {
+    c.validateDevice();
+    ADD_FAILURE() << "validateDevice accepted precision BF16";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "precision: 'BF16' is not one of fp32, bf16, auto");
+  }
+}
+
 TEST(CoderConfig, RejectsInconsistentCombinations) {
   EXPECT_NE(errorOf("observation:\n  image_size: 64\n  crop_size: 84\n")
                 .find("'observation.crop_size': 84 is larger than image_size 64"),

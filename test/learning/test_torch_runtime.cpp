@@ -23,6 +23,18 @@ TEST(TorchRuntime, DescribesTheLibTorchBuild) {
       << d;
 }
 
+TEST(TorchRuntime, WarnsOnlyForBf16WhereItIsEmulated) {
+  EXPECT_EQ(TorchRuntime::precisionWarning("fp32"), "");
+  EXPECT_EQ(TorchRuntime::precisionWarning("auto"), "");  // auto never picks emulated bf16
+  const std::string w = TorchRuntime::precisionWarning("bf16");
+  if (TorchRuntime::nativeBf16()) {
+    EXPECT_EQ(w, "");
+  } else {
+    EXPECT_NE(w.find("no native bf16"), std::string::npos) << w;
+    EXPECT_NE(w.find("fp32 is faster here"), std::string::npos) << w;
+  }
+}
+
 }  // namespace
 }  // namespace learning
 }  // namespace coder

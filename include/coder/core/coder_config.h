@@ -95,6 +95,12 @@ struct CoderConfig {
   ReplayConfig replay;
   AugmentationConfig augmentation;
 
+  /// The check every entry point applies to a precision value (config file,
+  /// learner ~precision, --precision options): empty when `value` is fp32, bf16
+  /// or auto, else "'<value>' is not one of fp32, bf16, auto" for the caller to
+  /// prefix with what it read the value from.
+  static std::string precisionError(const std::string& value);
+
   /// The device and precision rules, for a config built or changed in code
   /// (load() applies them too). @throws ConfigError for an unknown device or
   /// precision, or bf16 on a device other than cpu.

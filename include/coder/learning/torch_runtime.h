@@ -25,6 +25,11 @@ struct TorchRuntime {
   /// bf16 on device cpu when nativeBf16(), fp32 otherwise; fp32 and bf16 stay.
   static std::string resolvePrecision(const std::string& precision, const std::string& device);
 
+  /// The warning to print when a run asks for `precision` on this machine:
+  /// for bf16 on a CPU without native bf16, that fp32 is faster here; empty
+  /// otherwise (fp32, auto, or bf16 where it is native).
+  static std::string precisionWarning(const std::string& precision);
+
   /// One line: LibTorch version, whether it was built with CUDA, the OpenMP
   /// wait policy and whether bf16 is native on this CPU.
   static std::string describe();
