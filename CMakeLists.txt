@@ -51,6 +51,7 @@ add_library(coder_core
   src/core/action.cpp
   src/core/atomic_file.cpp
   src/core/coder_config.cpp
+  src/core/command_line.cpp
   src/core/csv_log.cpp
   src/core/env.cpp
   src/core/episode_runner.cpp
@@ -205,7 +206,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${name} gtest_main)
   endfunction()
 
-  coder_gtest(test_core test/core/test_action.cpp test/core/test_yaml_reader.cpp
+  coder_gtest(test_core test/core/test_action.cpp test/core/test_command_line.cpp
+    test/core/test_yaml_reader.cpp
     test/core/test_coder_config.cpp test/core/test_training_loop.cpp)
   target_link_libraries(test_core coder_core)
 

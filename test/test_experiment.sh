@@ -3,7 +3,9 @@
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after its first checkpoint resumes without repeating
 # its demonstrations or pre-training; bad --precision / --updates-per-step
-# values are refused; coder_sim_view replays a run's checkpoint.
+# values and malformed options are refused (both tools); coder_sim_view
+# replays a run's checkpoint; coder_bench_replay leaves a directory that is
+# not its own alone.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -29,6 +31,11 @@ refused "option --precision: 'fp16' is not one of fp32, bf16, auto" --precision 
 refused "option --updates-per-step: 'many' is not a number" --updates-per-step many
 refused "option --updates-per-step: 500 is outside [0, 100]" --updates-per-step 500
 refused "option --demo-fraction: 1.5 is outside [0, 1]" --demo-fraction 1.5
+refused "option --demos: '2x' is not a whole number" --demos 2x
+refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
+refused "option --seed needs a value" --task reach --seed
+refused "unknown option --bogus" --bogus
+"$exe" --help | grep -q "^usage: coder_experiment --task T" || fail "--help: no usage"
 
 for method in coder rad bc; do
   dir=$scratch/$method
@@ -81,5 +88,28 @@ out=$("$view" --task reach --policy "$scratch/no_such_policy.pt" --out "$scratch
   status=$?
 [ "$status" -eq 1 ] && grep -qF "$scratch/no_such_policy.pt" <<<"$out" ||
   fail "sim_view with a missing policy file: status $status, output: $out"
-echo "ok: sim_view replays a checkpoint"
-echo "4 passed, 0 failed"
+for bad in "--seed x:option --seed: 'x' is not a whole number" \
+           "--scale:option --scale needs a value" \
+           "--every 0:option --every: 0 is outside [1, 1000]" \
+           "--help-me:unknown option --help-me"; do
+  status=0
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$("$view" --out "$scratch/v3" ${bad%%:*} 2>&1) || status=$?
+  [ "$status" -eq 2 ] && grep -qF -- "${bad#*:}" <<<"$out" && grep -q "^usage: coder_sim_view" <<<"$out" ||
+    fail "sim_view ${bad%%:*}: status $status, output: $out"
+done
+[ ! -e "$scratch/v3.png" ] || fail "sim_view ran an episode despite a bad option"
+"$view" --help | grep -q "^usage: coder_sim_view" || fail "sim_view --help: no usage"
+echo "ok: sim_view replays a checkpoint and refuses bad options"
+
+# The replay benchmark empties its directory first: never one that holds
+# anything but replay logs.
+mkdir -p "$scratch/not_replay"
+echo keep > "$scratch/not_replay/notes.txt"
+status=0
+out=$("$(dirname "$exe")/coder_bench_replay" --dir "$scratch/not_replay" 2>&1) || status=$?
+[ "$status" -eq 2 ] && grep -qF "holds notes.txt, which is not a replay log" <<<"$out" ||
+  fail "bench_replay on a foreign directory: status $status, output: $out"
+[ -s "$scratch/not_replay/notes.txt" ] || fail "bench_replay deleted a file it does not own"
+echo "ok: bench_replay leaves a foreign directory alone"
+echo "5 passed, 0 failed"

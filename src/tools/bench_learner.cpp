@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "coder/core/coder_config.h"
+#include "coder/core/command_line.h"
 #include "coder/learning/policy.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
@@ -54,13 +55,27 @@ Batch randomBatch(const coder::core::CoderConfig& c, int n, std::mt19937* rng) {
 int main(int argc, char** argv) {
   std::string path;
   std::string precision;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--precision" && i + 1 < argc) {
-      precision = argv[++i];
-    } else {
-      path = arg;
+  try {
+    coder::core::CommandLine cl(argc, argv);
+    while (cl.next()) {
+      if (cl.option() == "--precision") {
+        precision = cl.value();
+      } else if (!cl.option().empty() && cl.option()[0] != '-') {
+        if (!path.empty()) {
+          throw coder::core::UsageError("a second config file " + cl.option() + " (after " + path +
+                                        ")");
+        }
+        path = cl.option();
+      } else {
+        cl.unknown();
+      }
     }
+  } catch (const coder::core::UsageError& e) {
+    std::fprintf(stderr,
+                 "coder_bench_learner: %s\n"
+                 "usage: coder_bench_learner [config.yaml] [--precision fp32|bf16|auto]\n",
+                 e.what());
+    return 2;
   }
   coder::core::CoderConfig config =
       path.empty() ? coder::core::CoderConfig() : coder::core::CoderConfig::load(path);

@@ -1,20 +1,22 @@
 // coder_bench_replay: durable inserts per second (single transitions and
 // batches of 50), sample latency of a batch of 128 from a full buffer, and
 // memory per transition. Usage: coder_bench_replay [--capacity 100000] [--dir D]
-// The directory (default /tmp/coder_bench_replay) is emptied first and
-// removed at the end; a full default buffer needs about 6 GB of memory and
-// 12 GB of disk.
+// The directory (default /tmp/coder_bench_replay) is emptied of replay logs
+// first and removed at the end; one holding anything else is refused; a full default buffer needs
+// about 6 GB of memory and 12 GB of disk.
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "coder/core/command_line.h"
 #include "coder/core/memory_tuning.h"
 #include "coder/replay/replay_buffer.h"
 
@@ -73,20 +75,69 @@ class Source {
   std::uint32_t step_ = 0;
 };
 
+// Removes the replay logs (demo-N.log, online-N.log) a buffer wrote into
+// `dir`, and `dir` itself when that leaves it empty. Anything else there
+// means the directory is not the benchmark's: it is left alone and named.
+bool clearReplayDirectory(const std::string& dir, std::string* why) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) {
+    return true;
+  }
+  if (!fs::is_directory(dir, ec)) {
+    *why = dir + " is not a directory";
+    return false;
+  }
+  std::vector<fs::path> logs;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool replay_log = entry.is_regular_file() && name.size() > 4 &&
+                            name.compare(name.size() - 4, 4, ".log") == 0 &&
+                            (name.rfind("demo-", 0) == 0 || name.rfind("online-", 0) == 0);
+    if (!replay_log) {
+      *why = dir + " holds " + name + ", which is not a replay log: pick an empty or new --dir";
+      return false;
+    }
+    logs.push_back(entry.path());
+  }
+  if (ec) {
+    *why = dir + ": " + ec.message();
+    return false;
+  }
+  for (const auto& log : logs) {
+    fs::remove(log, ec);
+  }
+  fs::remove(dir, ec);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::size_t capacity = 100000;
   std::string dir = "/tmp/coder_bench_replay";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    if (key == "--capacity") {
-      capacity = std::stoull(argv[i + 1]);
-    } else if (key == "--dir") {
-      dir = argv[i + 1];
+  try {
+    coder::core::CommandLine cl(argc, argv);
+    while (cl.next()) {
+      if (cl.option() == "--capacity") {
+        capacity = static_cast<std::size_t>(cl.integerIn(1000, 10000000));
+      } else if (cl.option() == "--dir") {
+        dir = cl.value();
+      } else {
+        cl.unknown();
+      }
     }
+  } catch (const coder::core::UsageError& e) {
+    std::fprintf(
+        stderr, "coder_bench_replay: %s\nusage: coder_bench_replay [--capacity 100000] [--dir D]\n",
+        e.what());
+    return 2;
   }
-  std::system(("rm -rf " + dir).c_str());
+  std::string why;
+  if (!clearReplayDirectory(dir, &why)) {
+    std::fprintf(stderr, "coder_bench_replay: %s\n", why.c_str());
+    return 2;
+  }
   coder::core::tuneMalloc();
   coder::replay::ReplayOptions options;
   options.directory = dir;
@@ -142,6 +193,8 @@ int main(int argc, char** argv) {
   std::printf("sample of 128 from %llu: p50 %.2f ms, p99 %.2f ms\n",
               static_cast<unsigned long long>(buffer.size()), times[100], times[198]);
   std::printf("disk: %.1f GB\n", buffer.counts().disk_bytes / 1e9);
-  std::system(("rm -rf " + dir).c_str());
+  if (!clearReplayDirectory(dir, &why)) {
+    std::fprintf(stderr, "coder_bench_replay: %s\n", why.c_str());
+  }
   return 0;
 }

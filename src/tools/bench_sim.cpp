@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "coder/core/command_line.h"
 #include "coder/sim/xarm_sim.h"
 
 namespace {
@@ -66,24 +67,26 @@ int main(int argc, char** argv) {
   int steps = 2000;
   int repeat = 3;
   bool shadows = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string key = argv[i];
-    if (key == "--shadows") {
-      shadows = true;
-    } else if (key == "--task" && i + 1 < argc) {
-      task = argv[++i];
-    } else if (key == "--steps" && i + 1 < argc) {
-      steps = std::stoi(argv[++i]);
-    } else if (key == "--repeat" && i + 1 < argc) {
-      repeat = std::stoi(argv[++i]);
-    } else {
-      std::fprintf(stderr,
-                   "usage: coder_bench_sim [--task T] [--steps N] [--repeat R] [--shadows]\n");
-      return 2;
+  try {
+    coder::core::CommandLine cl(argc, argv);
+    while (cl.next()) {
+      if (cl.option() == "--shadows") {
+        shadows = true;
+      } else if (cl.option() == "--task") {
+        task = cl.value();
+      } else if (cl.option() == "--steps") {
+        steps = static_cast<int>(cl.integerIn(1, 10000000));
+      } else if (cl.option() == "--repeat") {
+        repeat = static_cast<int>(cl.integerIn(1, 1000));
+      } else {
+        cl.unknown();
+      }
     }
-  }
-  if (steps < 1 || repeat < 1) {
-    std::fprintf(stderr, "coder_bench_sim: --steps and --repeat must be at least 1\n");
+  } catch (const coder::core::UsageError& e) {
+    std::fprintf(stderr,
+                 "coder_bench_sim: %s\n"
+                 "usage: coder_bench_sim [--task T] [--steps N] [--repeat R] [--shadows]\n",
+                 e.what());
     return 2;
   }
   const std::string root = CODER_SOURCE_DIR;

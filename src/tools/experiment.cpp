@@ -21,6 +21,7 @@
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/coder_config.h"
+#include "coder/core/command_line.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
 #include "coder/core/training_loop.h"
@@ -53,88 +54,63 @@ struct Args {
   std::string config = std::string(CODER_SOURCE_DIR) + "/config/coder.yaml";
 };
 
+const char* const kUsage =
+    "usage: coder_experiment --task T --method coder|rad|bc [--demos N] [--seed S] "
+    "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
+    "[--updates-per-step X] [--demo-fraction F] [--run-dir D] [--eval-every N] "
+    "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F]\n";
+
 [[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr,
-               "coder_experiment: %s\nusage: coder_experiment --task T --method coder|rad|bc "
-               "[--demos N] [--seed S] [--episodes N] [--no-pretrain] [--no-aug] [--precision "
-               "fp32|bf16|auto] [--updates-per-step X] [--demo-fraction F] [--run-dir D] "
-               "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] "
-               "[--config F]\n",
-               why.c_str());
+  std::fprintf(stderr, "coder_experiment: %s\n%s", why.c_str(), kUsage);
   std::exit(2);
 }
 
-Args parse(int argc, char** argv) {
+Args parseOrThrow(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string key = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        usage("option " + key + " needs a value");
-      }
-      return argv[++i];
-    };
-    auto number = [&](const std::string& v) {
-      try {
-        return std::stoll(v);
-      } catch (const std::exception&) {
-        usage("option " + key + ": '" + v + "' is not a number");
-      }
-    };
-    // The next argument as a real number in [lo, hi].
-    auto realIn = [&](double lo, double hi) {
-      const std::string v = value();
-      double x = 0.0;
-      try {
-        x = std::stod(v);
-      } catch (const std::exception&) {
-        usage("option " + key + ": '" + v + "' is not a number");
-      }
-      if (!(x >= lo && x <= hi)) {
-        char range[64];
-        std::snprintf(range, sizeof(range), "[%g, %g]", lo, hi);
-        usage("option " + key + ": " + v + " is outside " + range);
-      }
-      return x;
-    };
-    if (key == "--task") {
-      a.task = value();
+  coder::core::CommandLine cl(argc, argv);
+  while (cl.next()) {
+    const std::string& key = cl.option();
+    if (cl.isHelp()) {
+      std::printf("%s", kUsage);
+      std::exit(0);
+    } else if (key == "--task") {
+      a.task = cl.value();
     } else if (key == "--method") {
-      a.method = value();
+      a.method = cl.value();
     } else if (key == "--demos") {
-      a.demos = static_cast<int>(number(value()));
+      a.demos = static_cast<int>(cl.integerIn(0, 1000));
     } else if (key == "--seed") {
-      a.seed = static_cast<std::uint64_t>(number(value()));
+      a.seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
     } else if (key == "--episodes") {
-      a.episodes = static_cast<int>(number(value()));
+      a.episodes = static_cast<int>(cl.integerIn(0, 1000000));
     } else if (key == "--no-pretrain") {
       a.pretrain = false;
     } else if (key == "--no-aug") {
       a.augment = false;
     } else if (key == "--precision") {
-      a.precision = value();
+      a.precision = cl.value();
       const std::string error = coder::core::CoderConfig::precisionError(a.precision);
       if (!error.empty()) {
-        usage("option --precision: " + error);
+        throw coder::core::UsageError("option --precision: " + error);
       }
     } else if (key == "--demo-fraction") {
-      a.demo_fraction = realIn(0.0, 1.0);
+      a.demo_fraction = cl.realIn(0.0, 1.0);
     } else if (key == "--updates-per-step") {
-      a.updates_per_step = realIn(0.0, 100.0);
+      a.updates_per_step = cl.realIn(0.0, 100.0);
     } else if (key == "--run-dir") {
-      a.run_dir = value();
+      a.run_dir = cl.value();
     } else if (key == "--eval-every") {
-      a.eval_every = static_cast<int>(number(value()));
+      a.eval_every = static_cast<int>(cl.integerIn(0, 1000000));
     } else if (key == "--eval-episodes") {
-      a.eval_episodes = static_cast<int>(number(value()));
+      a.eval_episodes = static_cast<int>(cl.integerIn(0, 100000));
     } else if (key == "--final-eval") {
-      a.final_eval = static_cast<int>(number(value()));
+      a.final_eval = static_cast<int>(cl.integerIn(0, 100000));
     } else if (key == "--checkpoint-every") {
-      a.checkpoint_every = std::max(1, static_cast<int>(number(value())));
+      a.checkpoint_every = static_cast<int>(cl.integerIn(1, 1000000));
     } else if (key == "--config") {
-      a.config = value();
+      a.config = cl.value();
     } else {
-      usage("unknown option " + key);
+      cl.unknown();
     }
   }
   if (a.method == "rad") {
@@ -153,6 +129,14 @@ Args parse(int argc, char** argv) {
                 std::to_string(a.seed);
   }
   return a;
+}
+
+Args parse(int argc, char** argv) {
+  try {
+    return parseOrThrow(argc, argv);
+  } catch (const coder::core::UsageError& e) {
+    usage(e.what());
+  }
 }
 
 void makeDirectories(const std::string& path) {

@@ -21,12 +21,18 @@
 #include <vector>
 
 #include "coder/core/coder_config.h"
+#include "coder/core/command_line.h"
 #include "coder/learning/policy.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
 #include "coder/sim/xarm_sim.h"
 
 namespace {
+
+const char* const kUsage =
+    "usage: coder_sim_view --task T [--seed S] [--policy expert|random|<policy.pt>]\n"
+    "                      [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]\n"
+    "                      [--out sim_view] [--every 5] [--scale 3] [--root <package dir>]\n";
 
 // Both cameras of a 6 x S x S observation side by side, BGR, upscaled.
 cv::Mat sideBySide(const std::vector<std::uint8_t>& obs, int side, int scale) {
@@ -59,31 +65,38 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   int every = 5;
   int scale = 3;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    const std::string value = argv[i + 1];
-    if (key == "--task") {
-      task = value;
-    } else if (key == "--seed") {
-      seed = std::stoull(value);
-    } else if (key == "--policy") {
-      policy = value;
-    } else if (key == "--out") {
-      out = value;
-    } else if (key == "--every") {
-      every = std::max(1, std::stoi(value));
-    } else if (key == "--scale") {
-      scale = std::max(1, std::stoi(value));
-    } else if (key == "--root") {
-      root = value;
-    } else if (key == "--checkpoint") {
-      checkpoint = value;
-    } else if (key == "--config") {
-      config_path = value;
-    } else {
-      std::fprintf(stderr, "coder_sim_view: unknown option %s\n", key.c_str());
-      return 2;
+  try {
+    coder::core::CommandLine cl(argc, argv);
+    while (cl.next()) {
+      const std::string& key = cl.option();
+      if (cl.isHelp()) {
+        std::printf("%s", kUsage);
+        return 0;
+      } else if (key == "--task") {
+        task = cl.value();
+      } else if (key == "--seed") {
+        seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
+      } else if (key == "--policy") {
+        policy = cl.value();
+      } else if (key == "--out") {
+        out = cl.value();
+      } else if (key == "--every") {
+        every = static_cast<int>(cl.integerIn(1, 1000));
+      } else if (key == "--scale") {
+        scale = static_cast<int>(cl.integerIn(1, 16));
+      } else if (key == "--root") {
+        root = cl.value();
+      } else if (key == "--checkpoint") {
+        checkpoint = cl.value();
+      } else if (key == "--config") {
+        config_path = cl.value();
+      } else {
+        cl.unknown();
+      }
     }
+  } catch (const coder::core::UsageError& e) {
+    std::fprintf(stderr, "coder_sim_view: %s\n%s", e.what(), kUsage);
+    return 2;
   }
   try {
     // A trained actor: an exported policy file or a checkpoint's agent.

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <string>
+
+#include "coder/core/error.h"
+
+namespace coder {
+namespace core {
+
+/// A command line that cannot be run as given; the message names the option
+/// and what was wrong with it (the tool prints it with its usage and exits 2).
+class UsageError : public Error {
+ public:
+  explicit UsageError(const std::string& message) : Error(message) {}
+};
+
+/// Reads the `--option [value]` arguments of coder's command-line tools, one
+/// at a time, with strict values: a number is the whole argument ("2x" and
+/// "1e9" are not whole numbers), and every error names the option.
+///
+///   CommandLine cl(argc, argv);
+///   while (cl.next()) {
+///     if (cl.option() == "--seed") seed = cl.integerIn(0, 1 << 30);
+///     else if (cl.option() == "--no-aug") augment = false;
+///     else cl.unknown();
+///   }
+class CommandLine {
+ public:
+  CommandLine(int argc, const char* const* argv);
+
+  /// Moves to the next argument; false when none is left.
+  bool next();
+
+  /// The argument next() moved to, e.g. "--seed".
+  const std::string& option() const { return option_; }
+
+  /// Whether the argument asks for the usage text (--help or -h).
+  bool isHelp() const { return option_ == "--help" || option_ == "-h"; }
+
+  /// The option's value: the argument after it.
+  /// @throws UsageError "option --seed needs a value" when none follows.
+  std::string value();
+
+  /// The value as an integer in [lo, hi].
+  /// @throws UsageError "option --demos: '2x' is not a whole number" or
+  ///         "option --demos: -3 is outside [0, 1000]".
+  long long integerIn(long long lo, long long hi);
+
+  /// The value as a real number in [lo, hi] (NaN is outside every range).
+  /// @throws UsageError "option --demo-fraction: 'x' is not a number" or
+  ///         "option --demo-fraction: 1.5 is outside [0, 1]".
+  double realIn(double lo, double hi);
+
+  /// @throws UsageError "unknown option --x", for the option no branch took.
+  [[noreturn]] void unknown() const;
+
+ private:
+  int argc_;
+  const char* const* argv_;
+  int index_ = 0;
+  std::string option_;
+};
+
+}  // namespace core
+}  // namespace coder

@@ -1,0 +1,61 @@
+#include "coder/core/command_line.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+
+namespace coder {
+namespace core {
+
+CommandLine::CommandLine(int argc, const char* const* argv) : argc_(argc), argv_(argv) {}
+
+bool CommandLine::next() {
+  if (index_ + 1 >= argc_) {
+    return false;
+  }
+  option_ = argv_[++index_];
+  return true;
+}
+
+std::string CommandLine::value() {
+  if (index_ + 1 >= argc_) {
+    throw UsageError("option " + option_ + " needs a value");
+  }
+  return argv_[++index_];
+}
+
+long long CommandLine::integerIn(long long lo, long long hi) {
+  const std::string v = value();
+  char* end = nullptr;
+  errno = 0;
+  const long long x = std::strtoll(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE) {
+    throw UsageError("option " + option_ + ": '" + v + "' is not a whole number");
+  }
+  if (x < lo || x > hi) {
+    throw UsageError("option " + option_ + ": " + v + " is outside [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  }
+  return x;
+}
+
+double CommandLine::realIn(double lo, double hi) {
+  const std::string v = value();
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || errno == ERANGE) {
+    throw UsageError("option " + option_ + ": '" + v + "' is not a number");
+  }
+  if (!(x >= lo && x <= hi)) {
+    char range[64];
+    std::snprintf(range, sizeof(range), "[%g, %g]", lo, hi);
+    throw UsageError("option " + option_ + ": " + v + " is outside " + range);
+  }
+  return x;
+}
+
+void CommandLine::unknown() const { throw UsageError("unknown option " + option_); }
+
+}  // namespace core
+}  // namespace coder

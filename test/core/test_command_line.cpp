@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "coder/core/command_line.h"
+
+namespace coder {
+namespace core {
+namespace {
+
+// Runs `body` over a command line made of `args` (after the program name)
+// and returns the UsageError's message, or "" when there was none.
+template <typename Body>
+std::string errorOf(const std::vector<const char*>& args, Body body) {
+  std::vector<const char*> argv{"tool"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  CommandLine cl(static_cast<int>(argv.size()), argv.data());
+  try {
+    while (cl.next()) {
+      body(cl);
+    }
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CommandLine, ReadsOptionsFlagsAndValuesInOrder) {
+  std::vector<const char*> argv{"tool",   "--seed", "7",      "--no-aug",
+                                "--rate", "0.25",   "--name", "pick up"};
+  CommandLine cl(static_cast<int>(argv.size()), argv.data());
+  ASSERT_TRUE(cl.next());
+  EXPECT_EQ(cl.option(), "--seed");
+  EXPECT_EQ(cl.integerIn(0, 10), 7);
+  ASSERT_TRUE(cl.next());
+  EXPECT_EQ(cl.option(), "--no-aug");
+  ASSERT_TRUE(cl.next());
+  EXPECT_DOUBLE_EQ(cl.realIn(0.0, 1.0), 0.25);
+  ASSERT_TRUE(cl.next());
+  EXPECT_EQ(cl.value(), "pick up");
+  EXPECT_FALSE(cl.next());
+  EXPECT_FALSE(cl.next());
+}
+
+TEST(CommandLine, AnEmptyCommandLineHasNoOptions) {
+  std::vector<const char*> argv{"tool"};
+  CommandLine cl(1, argv.data());
+  EXPECT_FALSE(cl.next());
+}
+
+TEST(CommandLine, NamesTheOptionWhoseValueIsMissing) {
+  EXPECT_EQ(errorOf({"--seed"}, [](CommandLine& cl) { cl.integerIn(0, 9); }),
+            "option --seed needs a value");
+  EXPECT_EQ(errorOf({"--out"}, [](CommandLine& cl) { cl.value(); }), "option --out needs a value");
+}
+
+TEST(CommandLine, AcceptsOnlyWholeNumbersInRange) {
+  auto integer = [](const char* v) {
+    return errorOf({"--demos", v}, [](CommandLine& cl) { cl.integerIn(0, 1000); });
+  };
+  EXPECT_EQ(integer("10"), "");
+  EXPECT_EQ(integer("0"), "");
+  EXPECT_EQ(integer("1000"), "");
+  EXPECT_EQ(integer("2x"), "option --demos: '2x' is not a whole number");
+  EXPECT_EQ(integer("1e3"), "option --demos: '1e3' is not a whole number");
+  EXPECT_EQ(integer("2.5"), "option --demos: '2.5' is not a whole number");
+  EXPECT_EQ(integer(""), "option --demos: '' is not a whole number");
+  EXPECT_EQ(integer("99999999999999999999"),
+            "option --demos: '99999999999999999999' is not a whole number");
+  EXPECT_EQ(integer("-3"), "option --demos: -3 is outside [0, 1000]");
+  EXPECT_EQ(integer("1001"), "option --demos: 1001 is outside [0, 1000]");
+}
+
+TEST(CommandLine, AcceptsOnlyRealNumbersInRange) {
+  auto real = [](const char* v) {
+    return errorOf({"--demo-fraction", v}, [](CommandLine& cl) { cl.realIn(0.0, 1.0); });
+  };
+  EXPECT_EQ(real("0.5"), "");
+  EXPECT_EQ(real("1"), "");
+  EXPECT_EQ(real("5e-1"), "");
+  EXPECT_EQ(real("half"), "option --demo-fraction: 'half' is not a number");
+  EXPECT_EQ(real("0.5x"), "option --demo-fraction: '0.5x' is not a number");
+  EXPECT_EQ(real("1.5"), "option --demo-fraction: 1.5 is outside [0, 1]");
+  EXPECT_EQ(real("nan"), "option --demo-fraction: nan is outside [0, 1]");
+  EXPECT_EQ(real("-inf"), "option --demo-fraction: -inf is outside [0, 1]");
+}
+
+TEST(CommandLine, RecognisesHelpAndNamesUnknownOptions) {
+  std::vector<const char*> argv{"tool", "-h", "--help", "--bogus"};
+  CommandLine cl(static_cast<int>(argv.size()), argv.data());
+  ASSERT_TRUE(cl.next());
+  EXPECT_TRUE(cl.isHelp());
+  ASSERT_TRUE(cl.next());
+  EXPECT_TRUE(cl.isHelp());
+  ASSERT_TRUE(cl.next());
+  EXPECT_FALSE(cl.isHelp());
+  try {
+    cl.unknown();
+    ADD_FAILURE() << "unknown() returned";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "unknown option --bogus");
+  }
+}
+
+}  // namespace
+}  // namespace core
+}  // namespace coder
