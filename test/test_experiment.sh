@@ -36,6 +36,15 @@ refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
 refused "option --seed needs a value" --task reach --seed
 refused "unknown option --bogus" --bogus
 "$exe" --help | grep -q "^usage: coder_experiment --task T" || fail "--help: no usage"
+# A bad task or method is named, and leaves no run directory behind.
+for bad in "--task stack:unknown task 'stack'" "--method dqn:method 'dqn' is not one of"; do
+  status=0
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$("$exe" ${bad%%:*} --run-dir "$scratch/bad_run" 2>&1) || status=$?
+  [ "$status" -ne 0 ] && grep -qF -- "${bad#*:}" <<<"$out" ||
+    fail "${bad%%:*}: status $status, output: $out"
+  [ ! -e "$scratch/bad_run" ] || fail "${bad%%:*} left a run directory behind"
+done
 
 for method in coder rad bc; do
   dir=$scratch/$method

@@ -295,8 +295,6 @@ int main(int argc, char** argv) {
     if (!warning.empty()) {
       std::fprintf(stderr, "coder_experiment: warning: %s\n", warning.c_str());
     }
-    makeDirectories(args.run_dir);
-
     coder::core::LoopOptions options;
     options.method = args.method;
     options.demo_episodes = args.demos;
@@ -310,6 +308,7 @@ int main(int argc, char** argv) {
     options.validate();
 
     coder::sim::SimEnv env(coder::sim::XarmSim::fromPackage(CODER_SOURCE_DIR, args.task));
+    makeDirectories(args.run_dir);  // only once the task and options are known to be good
     coder::replay::ReplayOptions replay;
     replay.directory = args.run_dir + "/replay";
     replay.capacity = static_cast<std::size_t>(config.replay.capacity);
