@@ -1,0 +1,17 @@
+task: pickup
+method: rad
+demos: 0
+pretrain: false
+augmentation: true
+precision: bf16
+updates_per_step: 4
+demo_fraction: 0
+seed: 0
+training_episodes: 80
+env_steps: 4000
+updates: 15492
+final_successes: 1
+final_episodes: 30
+first_success_episode: 67
+first_success_wall_time: 3020.28
+wall_time: 3513.35
