@@ -1,0 +1,17 @@
+task: pickup
+method: coder
+demos: 10
+pretrain: false
+augmentation: true
+precision: bf16
+updates_per_step: 4
+demo_fraction: 0
+seed: 0
+training_episodes: 80
+env_steps: 4500
+updates: 16000
+final_successes: 26
+final_episodes: 30
+first_success_episode: 12
+first_success_wall_time: 1029.2
+wall_time: 3736.12
