@@ -121,4 +121,12 @@ out=$("$(dirname "$exe")/coder_bench_replay" --dir "$scratch/not_replay" 2>&1) |
   fail "bench_replay on a foreign directory: status $status, output: $out"
 [ -s "$scratch/not_replay/notes.txt" ] || fail "bench_replay deleted a file it does not own"
 echo "ok: bench_replay leaves a foreign directory alone"
-echo "5 passed, 0 failed"
+
+act=$(dirname "$exe")/coder_policy_act
+"$act" --help | grep -q "^usage: coder_policy_act <policy file>" || fail "policy_act --help: no usage"
+status=0
+out=$("$act" "$scratch/policy.pt" 2>&1) || status=$?
+[ "$status" -eq 2 ] && grep -qF "expected 2 arguments, got 1" <<<"$out" ||
+  fail "policy_act with one argument: status $status, output: $out"
+echo "ok: policy_act names a wrong argument count"
+echo "6 passed, 0 failed"

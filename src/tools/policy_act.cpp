@@ -12,8 +12,13 @@
 #include "coder/learning/torch_runtime.h"
 
 int main(int argc, char** argv) {
+  const char* const usage = "usage: coder_policy_act <policy file> <observation file>\n";
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::printf("%s", usage);
+    return 0;
+  }
   if (argc != 3) {
-    std::fprintf(stderr, "usage: %s <policy file> <observation file>\n", argv[0]);
+    std::fprintf(stderr, "coder_policy_act: expected 2 arguments, got %d\n%s", argc - 1, usage);
     return 2;
   }
   try {
