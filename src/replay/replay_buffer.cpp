@@ -19,6 +19,9 @@ constexpr std::uint8_t kTransitionRecord = 1;
 constexpr std::uint8_t kContinuingRecord = 2;  // from format version 2
 constexpr std::size_t kFixedBytes = 36;
 constexpr std::uint8_t kDone = 1, kTerminal = 2, kDemo = 4;
+// File name prefixes of the two logs in a buffer's directory.
+constexpr const char* kDemoLogPrefix = "demo";
+constexpr const char* kOnlineLogPrefix = "online";
 
 template <typename T>
 void put(std::string* out, T v) {
@@ -95,10 +98,15 @@ core::Transition ReplayBuffer::decode(const std::uint8_t* data, std::size_t size
   return t;
 }
 
+bool ReplayBuffer::isLogFile(const std::string& name) {
+  return SegmentLog::isSegmentName(name, kDemoLogPrefix) ||
+         SegmentLog::isSegmentName(name, kOnlineLogPrefix);
+}
+
 ReplayBuffer::ReplayBuffer(ReplayOptions options)
     : options_(std::move(options)),
-      demo_log_(options_.directory, "demo", options_.segment_bytes),
-      online_log_(options_.directory, "online", options_.segment_bytes) {
+      demo_log_(options_.directory, kDemoLogPrefix, options_.segment_bytes),
+      online_log_(options_.directory, kOnlineLogPrefix, options_.segment_bytes) {
   if (options_.capacity < 1) {
     throw InvalidInput("replay capacity: must be at least 1 transition");
   }

@@ -112,21 +112,33 @@ std::string SegmentLog::segmentPath(std::uint64_t segment) const {
   return directory_ + "/" + name;
 }
 
+bool SegmentLog::isSegmentName(const std::string& name, const std::string& prefix,
+                               std::uint64_t* segment) {
+  const std::string head = prefix + "-";
+  if (name.size() != head.size() + 10 || name.compare(0, head.size(), head) != 0 ||
+      name.compare(name.size() - 4, 4, ".log") != 0) {
+    return false;
+  }
+  const std::string digits = name.substr(head.size(), 6);
+  if (!std::all_of(digits.begin(), digits.end(), ::isdigit)) {
+    return false;
+  }
+  if (segment != nullptr) {
+    *segment = std::stoull(digits);
+  }
+  return true;
+}
+
 std::vector<std::uint64_t> SegmentLog::listSegments() const {
   std::vector<std::uint64_t> out;
   DIR* dir = ::opendir(directory_.c_str());
   if (dir == nullptr) {
     ioFail(directory_, "cannot list replay directory");
   }
-  const std::string head = prefix_ + "-";
   while (dirent* entry = ::readdir(dir)) {
-    const std::string name = entry->d_name;
-    if (name.size() == head.size() + 10 && name.compare(0, head.size(), head) == 0 &&
-        name.compare(name.size() - 4, 4, ".log") == 0) {
-      const std::string digits = name.substr(head.size(), 6);
-      if (std::all_of(digits.begin(), digits.end(), ::isdigit)) {
-        out.push_back(std::stoull(digits));
-      }
+    std::uint64_t segment = 0;
+    if (isSegmentName(entry->d_name, prefix_, &segment)) {
+      out.push_back(segment);
     }
   }
   ::closedir(dir);

@@ -75,7 +75,7 @@ class Source {
   std::uint32_t step_ = 0;
 };
 
-// Removes the replay logs (demo-N.log, online-N.log) a buffer wrote into
+// Removes the replay logs (demo-NNNNNN.log, online-NNNNNN.log) a buffer wrote into
 // `dir`, and `dir` itself when that leaves it empty. Anything else there
 // means the directory is not the benchmark's: it is left alone and named.
 bool clearReplayDirectory(const std::string& dir, std::string* why) {
@@ -91,10 +91,7 @@ bool clearReplayDirectory(const std::string& dir, std::string* why) {
   std::vector<fs::path> logs;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    const bool replay_log = entry.is_regular_file() && name.size() > 4 &&
-                            name.compare(name.size() - 4, 4, ".log") == 0 &&
-                            (name.rfind("demo-", 0) == 0 || name.rfind("online-", 0) == 0);
-    if (!replay_log) {
+    if (!entry.is_regular_file() || !coder::replay::ReplayBuffer::isLogFile(name)) {
       *why = dir + " holds " + name + ", which is not a replay log: pick an empty or new --dir";
       return false;
     }

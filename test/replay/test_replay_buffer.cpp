@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -123,6 +124,25 @@ TEST_F(ReplayBufferTest, EvictionRemovesOldestOnlineAndNeverDemos) {
   ReplayBuffer reloaded(options(30));
   EXPECT_EQ(reloaded.counts().demo_transitions, 20U);
   EXPECT_EQ(reloaded.counts().online_transitions, 10U);
+}
+
+TEST_F(ReplayBufferTest, KnowsTheFilesItWritesIntoItsDirectory) {
+  {
+    ReplayBuffer buffer(options());
+    buffer.insert({makeTransition(1, 0, true), makeTransition(2, 0, false)});
+  }
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+    EXPECT_TRUE(ReplayBuffer::isLogFile(entry.path().filename().string())) << entry.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 2);  // one demo and one online segment
+  EXPECT_TRUE(ReplayBuffer::isLogFile("demo-000001.log"));
+  EXPECT_TRUE(ReplayBuffer::isLogFile("online-123456.log"));
+  for (const char* other : {"notes.txt", "demo-1.log", "demo-00000x.log", "online-000001.log.bak",
+                            "offline-000001.log", "demo-000001.txt", ""}) {
+    EXPECT_FALSE(ReplayBuffer::isLogFile(other)) << other;
+  }
 }
 
 TEST_F(ReplayBufferTest, ARequestResentAfterARestartIsNotStoredTwice) {

@@ -84,6 +84,10 @@ class ReplayBuffer : public core::TransitionStore {
   /// The stored demo transitions in insertion order (for export).
   std::vector<core::Transition> demos() const;
 
+  /// Whether `name` (a file name, no directory) is one of the files a buffer
+  /// writes into its directory: a segment of its demo or online log.
+  static bool isLogFile(const std::string& name);
+
   /// Encodes one transition as a self-contained log record payload.
   static std::string encode(const core::Transition& t);
   /// Decodes a record payload. A record that continues its episode's

@@ -75,6 +75,11 @@ class SegmentLog {
   /// Path of a segment file.
   std::string segmentPath(std::uint64_t segment) const;
 
+  /// Whether `name` (a file name, no directory) is a segment of the log with
+  /// `prefix`, `<prefix>-<NNNNNN>.log`; its number goes to `segment` if given.
+  static bool isSegmentName(const std::string& name, const std::string& prefix,
+                            std::uint64_t* segment = nullptr);
+
  private:
   std::vector<std::uint64_t> listSegments() const;
   void startSegment(std::uint64_t segment);
