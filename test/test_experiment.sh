@@ -5,7 +5,7 @@
 # its demonstrations or pre-training; bad --precision / --updates-per-step
 # values and malformed options are refused (both tools); coder_sim_view
 # replays a run's checkpoint; coder_bench_replay leaves a directory that is
-# not its own alone.
+# not its own alone; the benchmarks name bad input instead of aborting.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -122,6 +122,22 @@ out=$("$(dirname "$exe")/coder_bench_replay" --dir "$scratch/not_replay" 2>&1) |
 [ -s "$scratch/not_replay/notes.txt" ] || fail "bench_replay deleted a file it does not own"
 echo "ok: bench_replay leaves a foreign directory alone"
 
+# The benchmarks print their usage for --help and name a bad file or task
+# instead of aborting.
+bin=$(dirname "$exe")
+for bench in coder_bench_sim coder_bench_learner coder_bench_replay; do
+  "$bin/$bench" --help | grep -q "^usage: $bench" || fail "$bench --help: no usage"
+done
+for bad in "coder_bench_sim --task stack:tasks/stack.yaml: cannot open config file" \
+           "coder_bench_learner $scratch/no_such.yaml:no_such.yaml: cannot open config file"; do
+  status=0
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$("$bin"/${bad%%:*} 2>&1) || status=$?
+  [ "$status" -eq 1 ] && grep -qF -- "${bad#*:}" <<<"$out" ||
+    fail "${bad%%:*}: status $status, output: $out"
+done
+echo "ok: the benchmarks print their usage and name bad input"
+
 act=$(dirname "$exe")/coder_policy_act
 "$act" --help | grep -q "^usage: coder_policy_act <policy file>" || fail "policy_act --help: no usage"
 status=0
@@ -129,4 +145,4 @@ out=$("$act" "$scratch/policy.pt" 2>&1) || status=$?
 [ "$status" -eq 2 ] && grep -qF "expected 2 arguments, got 1" <<<"$out" ||
   fail "policy_act with one argument: status $status, output: $out"
 echo "ok: policy_act names a wrong argument count"
-echo "6 passed, 0 failed"
+echo "7 passed, 0 failed"

@@ -57,5 +57,24 @@ double CommandLine::realIn(double lo, double hi) {
 
 void CommandLine::unknown() const { throw UsageError("unknown option " + option_); }
 
+std::optional<int> readCommandLine(int argc, const char* const* argv, const std::string& tool,
+                                   const std::string& usage,
+                                   const std::function<void(CommandLine&)>& read) {
+  CommandLine cl(argc, argv);
+  try {
+    while (cl.next()) {
+      if (cl.isHelp()) {
+        std::printf("%s", usage.c_str());
+        return 0;
+      }
+      read(cl);
+    }
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n%s", tool.c_str(), e.what(), usage.c_str());
+    return 2;
+  }
+  return std::nullopt;
+}
+
 }  // namespace core
 }  // namespace coder

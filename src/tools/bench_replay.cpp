@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -113,85 +113,87 @@ bool clearReplayDirectory(const std::string& dir, std::string* why) {
 int main(int argc, char** argv) {
   std::size_t capacity = 100000;
   std::string dir = "/tmp/coder_bench_replay";
-  try {
-    coder::core::CommandLine cl(argc, argv);
-    while (cl.next()) {
-      if (cl.option() == "--capacity") {
-        capacity = static_cast<std::size_t>(cl.integerIn(1000, 10000000));
-      } else if (cl.option() == "--dir") {
-        dir = cl.value();
-      } else {
-        cl.unknown();
-      }
-    }
-  } catch (const coder::core::UsageError& e) {
-    std::fprintf(
-        stderr, "coder_bench_replay: %s\nusage: coder_bench_replay [--capacity 100000] [--dir D]\n",
-        e.what());
-    return 2;
+  const auto status = coder::core::readCommandLine(
+      argc, argv, "coder_bench_replay", "usage: coder_bench_replay [--capacity 100000] [--dir D]\n",
+      [&](coder::core::CommandLine& cl) {
+        if (cl.option() == "--capacity") {
+          capacity = static_cast<std::size_t>(cl.integerIn(1000, 10000000));
+        } else if (cl.option() == "--dir") {
+          dir = cl.value();
+        } else {
+          cl.unknown();
+        }
+      });
+  if (status) {
+    return *status;
   }
   std::string why;
   if (!clearReplayDirectory(dir, &why)) {
     std::fprintf(stderr, "coder_bench_replay: %s\n", why.c_str());
     return 2;
   }
-  coder::core::tuneMalloc();
-  coder::replay::ReplayOptions options;
-  options.directory = dir;
-  options.capacity = capacity;
-  const double rss_before = residentBytes();
-  coder::replay::ReplayBuffer buffer(options);
-  Source source(options.height);
+  try {
+    coder::core::tuneMalloc();
+    coder::replay::ReplayOptions options;
+    options.directory = dir;
+    options.capacity = capacity;
+    const double rss_before = residentBytes();
+    coder::replay::ReplayBuffer buffer(options);
+    Source source(options.height);
 
-  const int singles = 500;
-  auto t = Clock::now();
-  for (int i = 0; i < singles; ++i) {
-    buffer.insert(std::vector<coder::core::Transition>{source.next()});
-  }
-  std::printf("durable inserts, one per call: %.0f /s\n", singles / since(t));
-
-  std::size_t inserted = singles;
-  double batch_time = 0.0;
-  std::size_t batched = 0;
-  while (inserted < capacity) {
-    std::vector<coder::core::Transition> batch;
-    for (int i = 0; i < 50; ++i) {
-      batch.push_back(source.next());
+    const int singles = 500;
+    auto t = Clock::now();
+    for (int i = 0; i < singles; ++i) {
+      buffer.insert(std::vector<coder::core::Transition>{source.next()});
     }
-    const std::size_t n = batch.size();
-    t = Clock::now();
-    buffer.insert(std::move(batch));  // as the replay_buffer node does with a request
-    batch_time += since(t);
-    batched += n;
-    inserted += n;
-  }
-  std::printf("durable inserts, batches of 50: %.0f /s (%zu transitions)\n", batched / batch_time,
-              batched);
-  const double rss = residentBytes() - rss_before;
-  const double raw = static_cast<double>(6 * options.height * options.width);
-  std::printf(
-      "memory: %.0f bytes per transition (one raw two-camera frame is %.0f bytes; "
-      "%llu distinct frames for %llu transitions)\n",
-      rss / static_cast<double>(buffer.size()), raw,
-      static_cast<unsigned long long>(buffer.distinctFrames()),
-      static_cast<unsigned long long>(buffer.size()));
+    std::printf("durable inserts, one per call: %.0f /s\n", singles / since(t));
 
-  std::mt19937_64 rng(3);
-  std::vector<double> times;
-  for (int i = 0; i < 200; ++i) {
-    t = Clock::now();
-    const auto b = buffer.sample(128, 0.0, &rng);
-    times.push_back(since(t) * 1e3);
-    if (b.size != 128) {
-      return 1;
+    std::size_t inserted = singles;
+    double batch_time = 0.0;
+    std::size_t batched = 0;
+    while (inserted < capacity) {
+      std::vector<coder::core::Transition> batch;
+      for (int i = 0; i < 50; ++i) {
+        batch.push_back(source.next());
+      }
+      const std::size_t n = batch.size();
+      t = Clock::now();
+      buffer.insert(std::move(batch));  // as the replay_buffer node does with a request
+      batch_time += since(t);
+      batched += n;
+      inserted += n;
     }
-  }
-  std::sort(times.begin(), times.end());
-  std::printf("sample of 128 from %llu: p50 %.2f ms, p99 %.2f ms\n",
-              static_cast<unsigned long long>(buffer.size()), times[100], times[198]);
-  std::printf("disk: %.1f GB\n", buffer.counts().disk_bytes / 1e9);
-  if (!clearReplayDirectory(dir, &why)) {
-    std::fprintf(stderr, "coder_bench_replay: %s\n", why.c_str());
+    std::printf("durable inserts, batches of 50: %.0f /s (%zu transitions)\n", batched / batch_time,
+                batched);
+    const double rss = residentBytes() - rss_before;
+    const double raw = static_cast<double>(6 * options.height * options.width);
+    std::printf(
+        "memory: %.0f bytes per transition (one raw two-camera frame is %.0f bytes; "
+        "%llu distinct frames for %llu transitions)\n",
+        rss / static_cast<double>(buffer.size()), raw,
+        static_cast<unsigned long long>(buffer.distinctFrames()),
+        static_cast<unsigned long long>(buffer.size()));
+
+    std::mt19937_64 rng(3);
+    std::vector<double> times;
+    for (int i = 0; i < 200; ++i) {
+      t = Clock::now();
+      const auto b = buffer.sample(128, 0.0, &rng);
+      times.push_back(since(t) * 1e3);
+      if (b.size != 128) {
+        return 1;
+      }
+    }
+    std::sort(times.begin(), times.end());
+    std::printf("sample of 128 from %llu: p50 %.2f ms, p99 %.2f ms\n",
+                static_cast<unsigned long long>(buffer.size()), times[100], times[198]);
+    std::printf("disk: %.1f GB\n", buffer.counts().disk_bytes / 1e9);
+    if (!clearReplayDirectory(dir, &why)) {
+      std::fprintf(stderr, "coder_bench_replay: %s\n", why.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coder_bench_replay: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

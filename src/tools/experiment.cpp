@@ -60,58 +60,54 @@ const char* const kUsage =
     "[--updates-per-step X] [--demo-fraction F] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F]\n";
 
-[[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr, "coder_experiment: %s\n%s", why.c_str(), kUsage);
-  std::exit(2);
-}
-
-Args parseOrThrow(int argc, char** argv) {
+// Reads the options; exits with the usage text on --help (0) or a bad one (2).
+Args parse(int argc, char** argv) {
   Args a;
-  coder::core::CommandLine cl(argc, argv);
-  while (cl.next()) {
-    const std::string& key = cl.option();
-    if (cl.isHelp()) {
-      std::printf("%s", kUsage);
-      std::exit(0);
-    } else if (key == "--task") {
-      a.task = cl.value();
-    } else if (key == "--method") {
-      a.method = cl.value();
-    } else if (key == "--demos") {
-      a.demos = static_cast<int>(cl.integerIn(0, 1000));
-    } else if (key == "--seed") {
-      a.seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
-    } else if (key == "--episodes") {
-      a.episodes = static_cast<int>(cl.integerIn(0, 1000000));
-    } else if (key == "--no-pretrain") {
-      a.pretrain = false;
-    } else if (key == "--no-aug") {
-      a.augment = false;
-    } else if (key == "--precision") {
-      a.precision = cl.value();
-      const std::string error = coder::core::CoderConfig::precisionError(a.precision);
-      if (!error.empty()) {
-        throw coder::core::UsageError("option --precision: " + error);
-      }
-    } else if (key == "--demo-fraction") {
-      a.demo_fraction = cl.realIn(0.0, 1.0);
-    } else if (key == "--updates-per-step") {
-      a.updates_per_step = cl.realIn(0.0, 100.0);
-    } else if (key == "--run-dir") {
-      a.run_dir = cl.value();
-    } else if (key == "--eval-every") {
-      a.eval_every = static_cast<int>(cl.integerIn(0, 1000000));
-    } else if (key == "--eval-episodes") {
-      a.eval_episodes = static_cast<int>(cl.integerIn(0, 100000));
-    } else if (key == "--final-eval") {
-      a.final_eval = static_cast<int>(cl.integerIn(0, 100000));
-    } else if (key == "--checkpoint-every") {
-      a.checkpoint_every = static_cast<int>(cl.integerIn(1, 1000000));
-    } else if (key == "--config") {
-      a.config = cl.value();
-    } else {
-      cl.unknown();
-    }
+  const auto status = coder::core::readCommandLine(
+      argc, argv, "coder_experiment", kUsage, [&](coder::core::CommandLine& cl) {
+        const std::string& key = cl.option();
+        if (key == "--task") {
+          a.task = cl.value();
+        } else if (key == "--method") {
+          a.method = cl.value();
+        } else if (key == "--demos") {
+          a.demos = static_cast<int>(cl.integerIn(0, 1000));
+        } else if (key == "--seed") {
+          a.seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
+        } else if (key == "--episodes") {
+          a.episodes = static_cast<int>(cl.integerIn(0, 1000000));
+        } else if (key == "--no-pretrain") {
+          a.pretrain = false;
+        } else if (key == "--no-aug") {
+          a.augment = false;
+        } else if (key == "--precision") {
+          a.precision = cl.value();
+          const std::string error = coder::core::CoderConfig::precisionError(a.precision);
+          if (!error.empty()) {
+            throw coder::core::UsageError("option --precision: " + error);
+          }
+        } else if (key == "--demo-fraction") {
+          a.demo_fraction = cl.realIn(0.0, 1.0);
+        } else if (key == "--updates-per-step") {
+          a.updates_per_step = cl.realIn(0.0, 100.0);
+        } else if (key == "--run-dir") {
+          a.run_dir = cl.value();
+        } else if (key == "--eval-every") {
+          a.eval_every = static_cast<int>(cl.integerIn(0, 1000000));
+        } else if (key == "--eval-episodes") {
+          a.eval_episodes = static_cast<int>(cl.integerIn(0, 100000));
+        } else if (key == "--final-eval") {
+          a.final_eval = static_cast<int>(cl.integerIn(0, 100000));
+        } else if (key == "--checkpoint-every") {
+          a.checkpoint_every = static_cast<int>(cl.integerIn(1, 1000000));
+        } else if (key == "--config") {
+          a.config = cl.value();
+        } else {
+          cl.unknown();
+        }
+      });
+  if (status) {
+    std::exit(*status);
   }
   if (a.method == "rad") {
     a.demos = 0;
@@ -129,14 +125,6 @@ Args parseOrThrow(int argc, char** argv) {
                 std::to_string(a.seed);
   }
   return a;
-}
-
-Args parse(int argc, char** argv) {
-  try {
-    return parseOrThrow(argc, argv);
-  } catch (const coder::core::UsageError& e) {
-    usage(e.what());
-  }
 }
 
 void makeDirectories(const std::string& path) {

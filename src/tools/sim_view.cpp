@@ -65,38 +65,33 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   int every = 5;
   int scale = 3;
-  try {
-    coder::core::CommandLine cl(argc, argv);
-    while (cl.next()) {
-      const std::string& key = cl.option();
-      if (cl.isHelp()) {
-        std::printf("%s", kUsage);
-        return 0;
-      } else if (key == "--task") {
-        task = cl.value();
-      } else if (key == "--seed") {
-        seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
-      } else if (key == "--policy") {
-        policy = cl.value();
-      } else if (key == "--out") {
-        out = cl.value();
-      } else if (key == "--every") {
-        every = static_cast<int>(cl.integerIn(1, 1000));
-      } else if (key == "--scale") {
-        scale = static_cast<int>(cl.integerIn(1, 16));
-      } else if (key == "--root") {
-        root = cl.value();
-      } else if (key == "--checkpoint") {
-        checkpoint = cl.value();
-      } else if (key == "--config") {
-        config_path = cl.value();
-      } else {
-        cl.unknown();
-      }
-    }
-  } catch (const coder::core::UsageError& e) {
-    std::fprintf(stderr, "coder_sim_view: %s\n%s", e.what(), kUsage);
-    return 2;
+  const auto status = coder::core::readCommandLine(
+      argc, argv, "coder_sim_view", kUsage, [&](coder::core::CommandLine& cl) {
+        const std::string& key = cl.option();
+        if (key == "--task") {
+          task = cl.value();
+        } else if (key == "--seed") {
+          seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
+        } else if (key == "--policy") {
+          policy = cl.value();
+        } else if (key == "--out") {
+          out = cl.value();
+        } else if (key == "--every") {
+          every = static_cast<int>(cl.integerIn(1, 1000));
+        } else if (key == "--scale") {
+          scale = static_cast<int>(cl.integerIn(1, 16));
+        } else if (key == "--root") {
+          root = cl.value();
+        } else if (key == "--checkpoint") {
+          checkpoint = cl.value();
+        } else if (key == "--config") {
+          config_path = cl.value();
+        } else {
+          cl.unknown();
+        }
+      });
+  if (status) {
+    return *status;
   }
   try {
     // A trained actor: an exported policy file or a checkpoint's agent.

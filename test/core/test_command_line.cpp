@@ -103,6 +103,51 @@ TEST(CommandLine, RecognisesHelpAndNamesUnknownOptions) {
   }
 }
 
+TEST(ReadCommandLine, HandsEveryOptionToTheToolAndGoesOn) {
+  std::vector<const char*> argv{"tool", "--seed", "4", "--fast"};
+  long long seed = 0;
+  bool fast = false;
+  const auto status =
+      readCommandLine(4, argv.data(), "tool", "usage: tool\n", [&](CommandLine& cl) {
+        if (cl.option() == "--seed") {
+          seed = cl.integerIn(0, 9);
+        } else if (cl.option() == "--fast") {
+          fast = true;
+        } else {
+          cl.unknown();
+        }
+      });
+  EXPECT_FALSE(status.has_value());
+  EXPECT_EQ(seed, 4);
+  EXPECT_TRUE(fast);
+}
+
+TEST(ReadCommandLine, PrintsTheUsageForHelpAndExitsZero) {
+  std::vector<const char*> argv{"tool", "--seed", "4", "--help", "--bogus"};
+  int calls = 0;
+  testing::internal::CaptureStdout();
+  const auto status =
+      readCommandLine(5, argv.data(), "tool", "usage: tool [--seed S]\n", [&](CommandLine& cl) {
+        ++calls;
+        cl.integerIn(0, 9);
+      });
+  EXPECT_EQ(testing::internal::GetCapturedStdout(), "usage: tool [--seed S]\n");
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 0);
+  EXPECT_EQ(calls, 1);  // nothing after --help is read
+}
+
+TEST(ReadCommandLine, NamesTheToolAndTheErrorAndExitsTwo) {
+  std::vector<const char*> argv{"tool", "--bogus"};
+  testing::internal::CaptureStderr();
+  const auto status = readCommandLine(2, argv.data(), "coder_tool", "usage: coder_tool\n",
+                                      [](CommandLine& cl) { cl.unknown(); });
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "coder_tool: unknown option --bogus\nusage: coder_tool\n");
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+}
+
 }  // namespace
 }  // namespace core
 }  // namespace coder

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "coder/core/error.h"
@@ -60,6 +62,16 @@ class CommandLine {
   int index_ = 0;
   std::string option_;
 };
+
+/// A tool's whole command line: calls `read` once per argument (option()
+/// set; it takes values and calls unknown() for what it does not know).
+/// --help or -h prints `usage` on stdout; a UsageError prints
+/// "<tool>: <message>" and `usage` on stderr.
+/// @return the status the tool exits with, 0 after --help and 2 after an
+///         error, or nothing when the command line was read and the tool goes on.
+std::optional<int> readCommandLine(int argc, const char* const* argv, const std::string& tool,
+                                   const std::string& usage,
+                                   const std::function<void(CommandLine&)>& read);
 
 }  // namespace core
 }  // namespace coder
