@@ -24,6 +24,16 @@ std::string CommandLine::value() {
   return argv_[++index_];
 }
 
+std::string CommandLine::checkedValue(
+    const std::function<std::string(const std::string&)>& problem) {
+  std::string v = value();
+  const std::string error = problem(v);
+  if (!error.empty()) {
+    throw UsageError("option " + option_ + ": " + error);
+  }
+  return v;
+}
+
 long long CommandLine::integerIn(long long lo, long long hi) {
   const std::string v = value();
   char* end = nullptr;

@@ -61,11 +61,7 @@ int main(int argc, char** argv) {
       "usage: coder_bench_learner [config.yaml] [--precision fp32|bf16|auto]\n",
       [&](coder::core::CommandLine& cl) {
         if (cl.option() == "--precision") {
-          precision = cl.value();
-          const std::string error = coder::core::CoderConfig::precisionError(precision);
-          if (!error.empty()) {
-            throw coder::core::UsageError("option --precision: " + error);
-          }
+          precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
         } else if (!cl.option().empty() && cl.option()[0] != '-') {
           if (!path.empty()) {
             throw coder::core::UsageError("a second config file " + cl.option() + " (after " +

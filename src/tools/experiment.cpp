@@ -81,11 +81,7 @@ Args parse(int argc, char** argv) {
         } else if (key == "--no-aug") {
           a.augment = false;
         } else if (key == "--precision") {
-          a.precision = cl.value();
-          const std::string error = coder::core::CoderConfig::precisionError(a.precision);
-          if (!error.empty()) {
-            throw coder::core::UsageError("option --precision: " + error);
-          }
+          a.precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
         } else if (key == "--demo-fraction") {
           a.demo_fraction = cl.realIn(0.0, 1.0);
         } else if (key == "--updates-per-step") {

@@ -86,6 +86,24 @@ TEST(CommandLine, AcceptsOnlyRealNumbersInRange) {
   EXPECT_EQ(real("-inf"), "option --demo-fraction: -inf is outside [0, 1]");
 }
 
+TEST(CommandLine, NamesTheProblemACheckFindsInAValue) {
+  auto colour = [](const char* v) {
+    std::string value;
+    const std::string error = errorOf({"--colour", v}, [&value](CommandLine& cl) {
+      value = cl.checkedValue([](const std::string& c) {
+        return c == "red" || c == "green" ? "" : "'" + c + "' is not red or green";
+      });
+    });
+    return error.empty() ? "value " + value : error;
+  };
+  EXPECT_EQ(colour("red"), "value red");
+  EXPECT_EQ(colour("blue"), "option --colour: 'blue' is not red or green");
+  EXPECT_EQ(
+      errorOf({"--colour"},
+              [](CommandLine& cl) { cl.checkedValue([](const std::string&) { return ""; }); }),
+      "option --colour needs a value");
+}
+
 TEST(CommandLine, RecognisesHelpAndNamesUnknownOptions) {
   std::vector<const char*> argv{"tool", "-h", "--help", "--bogus"};
   CommandLine cl(static_cast<int>(argv.size()), argv.data());

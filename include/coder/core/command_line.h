@@ -43,6 +43,11 @@ class CommandLine {
   /// @throws UsageError "option --seed needs a value" when none follows.
   std::string value();
 
+  /// The option's value, checked by `problem`, which returns what is wrong
+  /// with a value ("" when nothing is), e.g. CoderConfig::precisionError.
+  /// @throws UsageError "option --precision: <problem>" when it is not "".
+  std::string checkedValue(const std::function<std::string(const std::string&)>& problem);
+
   /// The value as an integer in [lo, hi].
   /// @throws UsageError "option --demos: '2x' is not a whole number" or
   ///         "option --demos: -3 is outside [0, 1000]".
