@@ -5,7 +5,8 @@
 # its demonstrations or pre-training; bad --precision / --updates-per-step
 # values and malformed options are refused (both tools); coder_sim_view
 # replays a run's checkpoint; coder_bench_replay leaves a directory that is
-# not its own alone; the benchmarks name bad input instead of aborting.
+# not its own alone; the benchmarks name bad input instead of aborting;
+# scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -34,6 +35,7 @@ refused "option --demo-fraction: 1.5 is outside [0, 1]" --demo-fraction 1.5
 refused "option --demos: '2x' is not a whole number" --demos 2x
 refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
 refused "option --seed needs a value" --task reach --seed
+refused "option --threads: 0 is outside [1, 256]" --threads 0
 refused "unknown option --bogus" --bogus
 "$exe" --help | grep -q "^usage: coder_experiment --task T" || fail "--help: no usage"
 # A bad task or method is named, and leaves no run directory behind.
@@ -54,6 +56,7 @@ for method in coder rad bc; do
     [ -s "$dir/$f" ] || fail "$method: $f missing"
   done
   grep -q "^final_episodes: 2$" "$dir/summary.yaml" || fail "$method: no final evaluation of 2"
+  grep -q "^threads: [0-9]" "$dir/summary.yaml" || fail "$method: no thread count in summary.yaml"
   grep -q "final evaluation" "$dir.log" || fail "$method: no final evaluation line"
   echo "ok: $method run"
 done
@@ -145,4 +148,48 @@ out=$("$act" "$scratch/policy.pt" 2>&1) || status=$?
 [ "$status" -eq 2 ] && grep -qF "expected 2 arguments, got 1" <<<"$out" ||
   fail "policy_act with one argument: status $status, output: $out"
 echo "ok: policy_act names a wrong argument count"
-echo "7 passed, 0 failed"
+
+# The queue runner, with a stand-in for coder_experiment that logs its
+# arguments and how many runs overlap: --jobs 2 runs two at a time with
+# --threads cores/2, skips finished runs and a line's comment, keeps a
+# line's own --threads (and leaves it out of the run's name).
+fake=$scratch/fake_experiment.sh
+cat > "$fake" <<'FAKE'
+#!/usr/bin/env bash
+set -eu
+all="$*"
+dir=${all##*--run-dir }
+echo "$*" >> "$CODER_RUNS/calls.txt"
+mkdir "$CODER_RUNS/active.$$"
+ls -d "$CODER_RUNS"/active.* | wc -l >> "$CODER_RUNS/overlap.txt"
+sleep 0.5
+rmdir "$CODER_RUNS/active.$$"
+mkdir -p "$dir" && echo "final_successes: 1" > "$dir/summary.yaml"
+FAKE
+chmod +x "$fake"
+queue=$scratch/queue.txt
+printf '%s\n' "# a comment" "--task reach --seed 0" "--task reach --seed 1  # second" \
+  "--task pull --seed 0 --threads 3" "" "--task drawer --seed 0" > "$queue"
+qruns=$scratch/queue_runs
+mkdir -p "$qruns/task_drawer_seed_0" && echo "final_successes: 1" > "$qruns/task_drawer_seed_0/summary.yaml"
+runner=$src/scripts/run_experiments.sh
+out=$(CODER_EXPERIMENT=$fake CODER_RUNS=$qruns "$runner" --jobs 2 "$queue" 2>&1) ||
+  fail "queue runner exited non-zero: $out"
+grep -qx "skip task_drawer_seed_0 (finished)" <<<"$out" || fail "queue: finished run not skipped: $out"
+[ "$(wc -l < "$qruns/calls.txt")" = 3 ] || fail "queue: expected 3 runs, got $(cat "$qruns/calls.txt")"
+half=$(( $(nproc) / 2 )); [ "$half" -ge 1 ] || half=1
+grep -qx -- "--task reach --seed 1 --threads $half --run-dir $qruns/task_reach_seed_1" "$qruns/calls.txt" ||
+  fail "queue: reach seed 1 not run with --threads $half: $(cat "$qruns/calls.txt")"
+grep -qx -- "--task pull --seed 0 --threads 3 --run-dir $qruns/task_pull_seed_0" "$qruns/calls.txt" ||
+  fail "queue: a line's own --threads not kept: $(cat "$qruns/calls.txt")"
+[ "$(sort -n "$qruns/overlap.txt" | tail -1)" = 2 ] || fail "queue: --jobs 2 never ran two at once"
+out=$(CODER_EXPERIMENT=$fake CODER_RUNS=$qruns "$runner" "$queue" 2>&1) || fail "queue rerun: $out"
+[ "$(grep -c "(finished)" <<<"$out")" = 4 ] || fail "queue rerun did not skip all four: $out"
+for bad in "--jobs 0 $queue:--jobs '0' is not a whole number" "$scratch/none.txt:no queue file"; do
+  status=0
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$(CODER_EXPERIMENT=$fake CODER_RUNS=$qruns "$runner" ${bad%%:*} 2>&1) || status=$?
+  [ "$status" -eq 2 ] && grep -qF -- "${bad#*:}" <<<"$out" || fail "runner ${bad%%:*}: status $status: $out"
+done
+echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
+echo "8 passed, 0 failed"

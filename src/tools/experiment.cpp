@@ -5,7 +5,7 @@
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
 //                    [--demo-fraction 0.5] [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
-//                    [--config config/coder.yaml] [--checkpoint-every 5]
+//                    [--config config/coder.yaml] [--checkpoint-every 5] [--threads 2]
 //
 // The run directory holds episodes.csv, evals.csv, train.csv, pretrain.csv,
 // the replay log, checkpoint.pt + loop_state.txt, and summary.yaml at the end.
@@ -46,6 +46,7 @@ struct Args {
   std::string precision;           // empty: the config's
   double updates_per_step = -1.0;  // negative: the config's
   double demo_fraction = -1.0;     // negative: the config's
+  int threads = 0;                 // 0: the config's
   std::string run_dir;
   int eval_every = 10;
   int eval_episodes = 10;
@@ -58,7 +59,7 @@ const char* const kUsage =
     "usage: coder_experiment --task T --method coder|rad|bc [--demos N] [--seed S] "
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--run-dir D] [--eval-every N] "
-    "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F]\n";
+    "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // Reads the options; exits with the usage text on --help (0) or a bad one (2).
 Args parse(int argc, char** argv) {
@@ -86,6 +87,8 @@ Args parse(int argc, char** argv) {
           a.demo_fraction = cl.realIn(0.0, 1.0);
         } else if (key == "--updates-per-step") {
           a.updates_per_step = cl.realIn(0.0, 100.0);
+        } else if (key == "--threads") {
+          a.threads = static_cast<int>(cl.integerIn(1, 256));
         } else if (key == "--run-dir") {
           a.run_dir = cl.value();
         } else if (key == "--eval-every") {
@@ -272,6 +275,9 @@ int main(int argc, char** argv) {
     if (args.demo_fraction >= 0.0) {
       config.replay.demo_fraction = args.demo_fraction;
     }
+    if (args.threads > 0) {
+      config.threads = args.threads;
+    }
     coder::learning::TorchRuntime::configure(config.threads);
     config.precision =
         coder::learning::TorchRuntime::resolvePrecision(config.precision, config.device);
@@ -322,10 +328,11 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "run %s: task %s, method %s, demos %d, pretrain %d, augmentation %d, seed %llu, "
-        "%s\n",
+        "%s, %d threads\n",
         args.run_dir.c_str(), args.task.c_str(), args.method.c_str(), args.demos,
         options.pretrain ? 1 : 0, args.augment ? 1 : 0, static_cast<unsigned long long>(args.seed),
-        coder::learning::TorchRuntime::describe().c_str());
+        coder::learning::TorchRuntime::describe().c_str(),
+        coder::learning::TorchRuntime::threads());
     RunObserver observer(args, &agent, &state);
     coder::core::TrainingLoop loop(&env, &agent, &buffer, config, options, &observer);
     const bool was_finished = state.finished;
@@ -338,8 +345,8 @@ int main(int argc, char** argv) {
               << "\nprecision: " << config.precision
               << "\nupdates_per_step: " << config.sac.updates_per_step
               << "\ndemo_fraction: " << config.replay.demo_fraction << "\nseed: " << args.seed
-              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
-              << "\nupdates: " << agent.updates()
+              << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
+              << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode
