@@ -30,7 +30,7 @@ refused() {
 }
 refused "option --precision: 'fp16' is not one of fp32, bf16, auto" --precision fp16
 refused "option --updates-per-step: 'many' is not a number" --updates-per-step many
-refused "option --updates-per-step: 500 is outside [0, 100]" --updates-per-step 500
+refused "option --updates-per-step: 5000 is outside [0, 1000]" --updates-per-step 5000
 refused "option --demo-fraction: 1.5 is outside [0, 1]" --demo-fraction 1.5
 refused "option --demos: '2x' is not a whole number" --demos 2x
 refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5

@@ -86,7 +86,7 @@ Args parse(int argc, char** argv) {
         } else if (key == "--demo-fraction") {
           a.demo_fraction = cl.realIn(0.0, 1.0);
         } else if (key == "--updates-per-step") {
-          a.updates_per_step = cl.realIn(0.0, 100.0);
+          a.updates_per_step = cl.realIn(0.0, 1000.0);  // the config file's range
         } else if (key == "--threads") {
           a.threads = static_cast<int>(cl.integerIn(1, 256));
         } else if (key == "--run-dir") {
