@@ -5,8 +5,9 @@
 # (its runs/<name>.lock held) is skipped too.
 #
 # Usage: scripts/run_experiments.sh [--jobs N] <queue file>
-#   --jobs N  N runs at a time (default 1), each with --threads
-#             max(1, cores / N) unless its line sets --threads. On the 2-core
+#   --jobs N  N runs at a time (default 1, with the config's threads); with
+#             N > 1 each gets --threads max(1, cores / N) unless its line sets
+#             --threads. On the 2-core
 #             development machine two 1-thread runs do 1.14x the SAC updates
 #             of one 2-thread run (docs/PERFORMANCE.md); each run's wall time
 #             is then about 1.75x its time alone.
@@ -62,10 +63,12 @@ while read -r line; do
     echo "skip $name (finished)"
     continue
   fi
-  case " $line " in
-    *" --threads "*) ;;
-    *) set -- "$@" --threads "$threads" ;;
-  esac
+  if [ "$jobs" -gt 1 ]; then
+    case " $line " in
+      *" --threads "*) ;;
+      *) set -- "$@" --threads "$threads" ;;
+    esac
+  fi
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do
     wait -n
   done

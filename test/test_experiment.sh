@@ -151,8 +151,9 @@ echo "ok: policy_act names a wrong argument count"
 
 # The queue runner, with a stand-in for coder_experiment that logs its
 # arguments and how many runs overlap: --jobs 2 runs two at a time with
-# --threads cores/2, skips finished runs and a line's comment, keeps a
-# line's own --threads (and leaves it out of the run's name).
+# --threads cores/2 (one at a time keeps the config's), skips finished runs
+# and a line's comment, keeps a line's own --threads (and leaves it out of
+# the run's name).
 fake=$scratch/fake_experiment.sh
 cat > "$fake" <<'FAKE'
 #!/usr/bin/env bash
@@ -185,6 +186,11 @@ grep -qx -- "--task pull --seed 0 --threads 3 --run-dir $qruns/task_pull_seed_0"
 [ "$(sort -n "$qruns/overlap.txt" | tail -1)" = 2 ] || fail "queue: --jobs 2 never ran two at once"
 out=$(CODER_EXPERIMENT=$fake CODER_RUNS=$qruns "$runner" "$queue" 2>&1) || fail "queue rerun: $out"
 [ "$(grep -c "(finished)" <<<"$out")" = 4 ] || fail "queue rerun did not skip all four: $out"
+# One at a time, a run keeps the config's thread count.
+rm -r "$qruns/task_reach_seed_0"
+CODER_EXPERIMENT=$fake CODER_RUNS=$qruns "$runner" "$queue" > /dev/null 2>&1 || fail "queue --jobs 1 failed"
+[ "$(tail -1 "$qruns/calls.txt")" = "--task reach --seed 0 --run-dir $qruns/task_reach_seed_0" ] ||
+  fail "queue --jobs 1 changed the thread count: $(tail -1 "$qruns/calls.txt")"
 for bad in "--jobs 0 $queue:--jobs '0' is not a whole number" "$scratch/none.txt:no queue file"; do
   status=0
   # shellcheck disable=SC2086  # the options are split on purpose
