@@ -13,6 +13,7 @@
   <arg name="episodes" default="-1" doc="training episodes of the actor; -1 runs until stopped"/>
   <arg name="precision" default="" doc="fp32, bf16 (CPUs with avx512_bf16) or auto; empty: the config's (auto)"/>
   <arg name="updates_per_step" default="-1" doc="SAC updates per environment step; -1: the config's (4)"/>
+  <arg name="demo_fraction" default="-1" doc="share of each SAC batch drawn from the demos, [0, 1]; -1: the config's"/>
 
   <group if="$(arg sim)">
     <include file="$(find coder)/launch/sim.launch">
@@ -38,6 +39,7 @@
     <param name="demos" value="$(arg demos)"/>
     <param name="precision" value="$(arg precision)"/>
     <param name="updates_per_step" value="$(arg updates_per_step)"/>
+    <param name="demo_fraction" value="$(arg demo_fraction)"/>
   </node>
   <node name="actor" pkg="coder" type="actor" output="screen">
     <param name="task" value="$(arg task)"/>

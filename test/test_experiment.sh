@@ -197,5 +197,9 @@ for bad in "--jobs 0 $queue:--jobs '0' is not a whole number" "$scratch/none.txt
   out=$(CODER_EXPERIMENT=$fake CODER_RUNS=$qruns "$runner" ${bad%%:*} 2>&1) || status=$?
   [ "$status" -eq 2 ] && grep -qF -- "${bad#*:}" <<<"$out" || fail "runner ${bad%%:*}: status $status: $out"
 done
+status=0
+out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "$queue" 2>&1) || status=$?
+[ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
+  fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
 echo "8 passed, 0 failed"

@@ -38,7 +38,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
     throw ConfigError(reader.describe("precision") + ": " + e.what());
   }
   reader.read("seed", &c.seed, 0, 1 << 30);
-  reader.read("threads", &c.threads, 1, 256);
+  reader.read("threads", &c.threads, 1, CoderConfig::kMaxThreads);
 
   const YamlReader obs = reader.section("observation");
   obs.read("image_size", &c.observation.image_size, 16, 1024);
@@ -85,7 +85,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("encoder_tau", &c.sac.encoder_tau, 0.0, 1.0);
   sac.read("actor_update_every", &c.sac.actor_update_every, 1, 1000);
   sac.read("target_update_every", &c.sac.target_update_every, 1, 1000);
-  sac.read("updates_per_step", &c.sac.updates_per_step, 0.0, 1000.0);
+  sac.read("updates_per_step", &c.sac.updates_per_step, 0.0, SacConfig::kMaxUpdatesPerStep);
   sac.read("warmup_steps", &c.sac.warmup_steps, 0, 100000000);
 
   const YamlReader pre = reader.section("pretrain");

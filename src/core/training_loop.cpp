@@ -231,8 +231,11 @@ void TrainingLoop::trainOnline(LoopState* state) {
           const int due = options_.learn ? schedule.onStep(store_->size()) : 0;
           for (int u = 0; u < due; ++u) {
             // Actor metrics come every other update; report the latest of each.
-            const Metrics m = agent_->update(
-                store_->sample(static_cast<std::size_t>(config_.sac.batch_size), -1.0, &rng_));
+            // The config's demo share, not the store's own default: a replay
+            // node started without one would otherwise sample uniformly.
+            const Metrics m =
+                agent_->update(store_->sample(static_cast<std::size_t>(config_.sac.batch_size),
+                                              config_.replay.demo_fraction, &rng_));
             for (const auto& kv : m) {
               latest[kv.first] = kv.second;
             }

@@ -32,7 +32,8 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   private_nh.param<std::string>("config", config_path,
                                 ros::package::getPath("coder") + "/config/coder.yaml");
   config_ = core::CoderConfig::load(config_path);
-  // Overrides of the file for one run (train.launch precision:=, updates_per_step:=).
+  // Overrides of the file for one run (train.launch precision:=, updates_per_step:=,
+  // demo_fraction:=).
   std::string precision;
   private_nh.param<std::string>("precision", precision, "");
   if (!precision.empty()) {
@@ -43,22 +44,29 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
     }
     config_.precision = precision;
   }
-  double updates_per_step = -1.0;
-  private_nh.param("updates_per_step", updates_per_step, -1.0);
-  if (updates_per_step != -1.0) {
-    if (!(updates_per_step >= 0.0 && updates_per_step <= 1000.0)) {
+  const auto override_real = [&](const std::string& name, double max, double* target) {
+    double value = -1.0;
+    private_nh.param(name, value, -1.0);
+    if (value == -1.0) {
+      return;
+    }
+    if (!(value >= 0.0 && value <= max)) {
       std::ostringstream msg;
-      msg << "parameter " << private_nh.resolveName("updates_per_step") << ": " << updates_per_step
-          << " is outside [0, 1000] (or -1 for the config's)";
+      msg << "parameter " << private_nh.resolveName(name) << ": " << value << " is outside [0, "
+          << max << "] (or -1 for the config's)";
       throw ConfigError(msg.str());
     }
-    config_.sac.updates_per_step = updates_per_step;
-  }
+    *target = value;
+  };
+  override_real("updates_per_step", core::SacConfig::kMaxUpdatesPerStep,
+                &config_.sac.updates_per_step);
+  override_real("demo_fraction", 1.0, &config_.replay.demo_fraction);
   const std::string asked = config_.precision;
   config_.precision = learning::TorchRuntime::resolvePrecision(config_.precision, config_.device);
   ROS_INFO_STREAM("learner: " << learning::TorchRuntime::describe() << ", precision "
                               << config_.precision << (asked == "auto" ? " (auto)" : "") << ", "
-                              << config_.sac.updates_per_step << " updates per step");
+                              << config_.sac.updates_per_step << " updates per step, "
+                              << config_.replay.demo_fraction << " of each batch from the demos");
   const std::string warning = learning::TorchRuntime::precisionWarning(config_.precision);
   if (!warning.empty()) {
     ROS_WARN_STREAM("learner: " << warning << " (config " << config_path << ")");

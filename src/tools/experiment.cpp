@@ -86,9 +86,9 @@ Args parse(int argc, char** argv) {
         } else if (key == "--demo-fraction") {
           a.demo_fraction = cl.realIn(0.0, 1.0);
         } else if (key == "--updates-per-step") {
-          a.updates_per_step = cl.realIn(0.0, 1000.0);  // the config file's range
+          a.updates_per_step = cl.realIn(0.0, coder::core::SacConfig::kMaxUpdatesPerStep);
         } else if (key == "--threads") {
-          a.threads = static_cast<int>(cl.integerIn(1, 256));
+          a.threads = static_cast<int>(cl.integerIn(1, coder::core::CoderConfig::kMaxThreads));
         } else if (key == "--run-dir") {
           a.run_dir = cl.value();
         } else if (key == "--eval-every") {

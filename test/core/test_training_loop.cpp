@@ -92,7 +92,8 @@ class FakeStore : public TransitionStore {
     }
     return ts.size();
   }
-  Batch sample(std::size_t n, double, std::mt19937_64*) const override {
+  Batch sample(std::size_t n, double demo_fraction, std::mt19937_64*) const override {
+    ++shares[demo_fraction];
     Batch b;
     b.size = static_cast<int>(n);
     return b;
@@ -127,6 +128,7 @@ class FakeStore : public TransitionStore {
     return m;
   }
   std::vector<Transition> all;
+  mutable std::map<double, int> shares;  ///< demo_fraction asked for -> samples
 };
 
 class Recorder : public LoopObserver {
@@ -213,6 +215,25 @@ TEST(TrainingLoop, RadSkipsDemosAndPretraining) {
   EXPECT_EQ(agent.updates(), 20 - 7);
 }
 
+// The loop asks every SAC sample for the config's demo share, so a replay
+// node with its own (or no) default cannot change what the config says.
+TEST(TrainingLoop, SacSamplesAskForTheConfigsDemoShare) {
+  for (const double share : {0.0, 0.5}) {
+    FakeEnv env;
+    FakeAgent agent;
+    FakeStore store;
+    Recorder recorder;
+    CoderConfig config = smallConfig();
+    config.replay.demo_fraction = share;
+    TrainingLoop loop(&env, &agent, &store, config, options("coder"), &recorder);
+    LoopState state;
+    loop.run(&state);
+    ASSERT_EQ(store.shares.size(), 1U) << "share " << share;
+    EXPECT_EQ(store.shares.begin()->first, share);
+    EXPECT_EQ(store.shares.begin()->second, agent.updates());
+  }
+}
+
 TEST(TrainingLoop, BehaviourCloningTrainsOnDemosOnly) {
   FakeEnv env;
   FakeAgent agent;
@@ -221,8 +242,9 @@ TEST(TrainingLoop, BehaviourCloningTrainsOnDemosOnly) {
   TrainingLoop loop(&env, &agent, &store, smallConfig(), options("bc"), &recorder);
   LoopState state;
   loop.run(&state);
-  // 6 demo transitions, batch 8: one step per epoch, 3 epochs.
+  // 6 demo transitions, batch 8: one step per epoch, 3 epochs, each batch all demos.
   EXPECT_EQ(agent.bc_steps, 3);
+  EXPECT_EQ(store.shares, (std::map<double, int>{{1.0, 3}}));
   EXPECT_EQ(agent.updates(), 0);
   EXPECT_EQ(state.episode, 0);
   EXPECT_EQ(store.size(), 6U);

@@ -79,6 +79,11 @@ TEST(LearnerParams, UpdatesPerStepOutOfRangeIsRefused) {
       "parameter /bad_updates/updates_per_step: 5000 is outside [0, 1000]");
 }
 
+TEST(LearnerParams, DemoShareOutOfRangeIsRefused) {
+  expectRefused(runNode("learner", "bad_share", "_demo_fraction:=1.5 _run_dir:=/tmp/coder_lp"),
+                "parameter /bad_share/demo_fraction: 1.5 is outside [0, 1]");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -46,8 +46,11 @@ struct SacConfig {
   double encoder_tau = 0.05;      ///< Polyak rate of the target encoder
   int actor_update_every = 2;     ///< [updates]
   int target_update_every = 2;    ///< [updates]
-  double updates_per_step = 1.0;  ///< update-to-data ratio
+  double updates_per_step = 1.0;  ///< update-to-data ratio, [0, kMaxUpdatesPerStep]
   int warmup_steps = 0;           ///< [env steps] of uniform random actions before acting
+
+  /// Upper bound of updates_per_step in the file and every override of it.
+  static constexpr double kMaxUpdatesPerStep = 1000.0;
 };
 
 /// Contrastive (InfoNCE) pre-training of the encoder on demo frames.
@@ -84,7 +87,7 @@ struct CoderConfig {
   /// where the CPU has native bf16 and the device is cpu, else fp32 (TorchRuntime).
   std::string precision = "fp32";
   int seed = 0;
-  int threads = 2;  ///< intra-op threads of the learner
+  int threads = 2;  ///< intra-op threads of the learner, [1, kMaxThreads]
   ObservationConfig observation;
   EncoderConfig encoder;
   ActorConfig actor;
@@ -94,6 +97,9 @@ struct CoderConfig {
   BcConfig bc;
   ReplayConfig replay;
   AugmentationConfig augmentation;
+
+  /// Upper bound of threads in the file and every override of it.
+  static constexpr int kMaxThreads = 256;
 
   /// The check every entry point applies to a precision value (config file,
   /// learner ~precision, --precision options): empty when `value` is fp32, bf16
