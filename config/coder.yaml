@@ -62,7 +62,8 @@ bc:
 
 replay:
   capacity: 100000         # [transitions]; demos are never evicted
-  demo_fraction: 0.0       # [0, 1] demos per batch; 0 = uniform over everything
+  demo_fraction: 0.5       # [0, 1] of every SAC batch from the demos; 0 = uniform
+                           # (move: 0/30 uniform, 18/30 at 0.5; docs/RESULTS.md)
 
 augmentation:
   random_crop: true        # off only for the no-augmentation ablation

@@ -31,9 +31,12 @@ def main():
         evals = read(os.path.join(run, "evals.csv"))
         top.plot([int(e["after_episode"]) for e in evals], [float(e["rate"]) for e in evals],
                  marker="o", label=label)
-        train = [e for e in read(os.path.join(run, "episodes.csv")) if e["kind"] == "train"]
-        xs = [int(e["index"]) for e in train]
-        ys = [int(e["success"]) for e in train]
+        # A resumed run logs again the episodes after its last checkpoint:
+        # the later row of an index is the one the run kept.
+        train = {int(e["index"]): int(e["success"])
+                 for e in read(os.path.join(run, "episodes.csv")) if e["kind"] == "train"}
+        xs = sorted(train)
+        ys = [train[x] for x in xs]
         smooth = [sum(ys[max(0, i - 4):i + 1]) / len(ys[max(0, i - 4):i + 1]) for i in range(len(ys))]
         bottom.plot(xs, smooth, label=label)
     top.set_ylabel("evaluation success rate")

@@ -35,6 +35,8 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(c.sac.updates_per_step, 4.0);
   EXPECT_EQ(d.precision, "fp32");
   EXPECT_DOUBLE_EQ(d.sac.updates_per_step, 1.0);
+  EXPECT_DOUBLE_EQ(c.replay.demo_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(d.replay.demo_fraction, 0.0);
   // The file and the struct defaults must not drift apart.
   EXPECT_EQ(c.actor.hidden_dim, d.actor.hidden_dim);
   EXPECT_DOUBLE_EQ(c.sac.init_temperature, d.sac.init_temperature);
