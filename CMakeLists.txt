@@ -208,7 +208,7 @@ if(CATKIN_ENABLE_TESTING)
 
   coder_gtest(test_core test/core/test_action.cpp test/core/test_command_line.cpp
     test/core/test_yaml_reader.cpp
-    test/core/test_coder_config.cpp test/core/test_training_loop.cpp)
+    test/core/test_coder_config.cpp test/core/test_training_loop.cpp test/core/test_csv_log.cpp)
   target_link_libraries(test_core coder_core)
 
   coder_gtest(test_learning test/learning/test_torch_runtime.cpp

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Smoke and resume test of coder_experiment on the simulator with a small
 # network: every method completes and writes its logs and summary; a run
-# killed with SIGKILL after its first checkpoint resumes without repeating
-# its demonstrations or pre-training; bad --precision / --updates-per-step
+# killed with SIGKILL after a checkpoint resumes without repeating its
+# demonstrations or pre-training, or logging an episode twice; bad --precision / --updates-per-step
 # values and malformed options are refused (both tools); coder_sim_view
 # replays a run's checkpoint; coder_bench_replay leaves a directory that is
 # not its own alone; the benchmarks name bad input instead of aborting;
@@ -64,27 +64,43 @@ done
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
 [ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
 
-# Resume: kill after the first online-episode checkpoint, then run again.
+# Resume: kill after an online episode the last checkpoint does not cover
+# (checkpoints after episodes 2, 4, 6), then run again: the run goes on from
+# the checkpoint and its logs lose the rows written after it, so no episode is
+# logged twice.
 dir=$scratch/resume
-"$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 1 --run-dir "$dir" \
+"$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 2 --run-dir "$dir" \
   > "$dir.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  if [ -f "$dir/loop_state.txt" ] && grep -q '^episode [1-9]' "$dir/loop_state.txt"; then
+for _ in $(seq 1 1200); do
+  if [ -f "$dir/episodes.csv" ] && grep -q '^train,3,' "$dir/episodes.csv"; then
     break
   fi
-  sleep 0.1
+  sleep 0.05
 done
 kill -KILL "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 grep -q '^episode [1-9]' "$dir/loop_state.txt" || fail "resume: no checkpoint before the kill"
-"$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 1 --run-dir "$dir" \
+[ -s "$dir/log_rows.txt" ] || fail "resume: no log_rows.txt with the checkpoint"
+at_kill=$(sed -n 's/^episode //p' "$dir/loop_state.txt")
+"$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 2 --run-dir "$dir" \
   > "$dir.resumed.log" 2>&1 || { cat "$dir.resumed.log"; fail "resumed run exited non-zero"; }
 grep -q "^resuming" "$dir.resumed.log" || fail "resume: did not resume"
 if grep -qE '^\[ *[0-9]+ s\] (pretrain|demo) ' "$dir.resumed.log"; then
   fail "resume: repeated demonstrations or pre-training"
 fi
 grep -q "^training_episodes: 6$" "$dir/summary.yaml" || fail "resume: did not reach 6 episodes"
+if [ "$at_kill" -lt 3 ]; then
+  grep -q "^resuming: dropped the log rows written after the checkpoint (episodes.csv [1-9]" \
+    "$dir.resumed.log" || fail "resume from episode $at_kill: no rows dropped: $(cat "$dir.resumed.log")"
+else
+  echo "note: the kill came after the checkpoint of episode $at_kill; no rows to drop"
+fi
+[ "$(awk -F, '$1 == "train" { print $2 }' "$dir/episodes.csv" | tr '\n' ' ')" = "1 2 3 4 5 6 " ] ||
+  fail "resume: training episodes logged $(awk -F, '$1 == "train" { printf "%s ", $2 }' "$dir/episodes.csv")"
+[ "$(awk -F, '$5 == 1' "$dir/evals.csv" | wc -l)" = 1 ] || fail "resume: not one final evaluation"
+awk -F, 'NR > 2 && $1 <= last { exit 1 } { last = $1 }' "$dir/train.csv" ||
+  fail "resume: train.csv updates not increasing"
 echo "ok: resumed after SIGKILL"
 
 # coder_sim_view acts with a run's checkpoint and draws what the cameras saw.

@@ -8,15 +8,21 @@
 //                    [--config config/coder.yaml] [--checkpoint-every 5] [--threads 2]
 //
 // The run directory holds episodes.csv, evals.csv, train.csv, pretrain.csv,
-// the replay log, checkpoint.pt + loop_state.txt, and summary.yaml at the end.
-// Running the same command again resumes an interrupted run.
+// the replay log, checkpoint.pt + loop_state.txt (+ log_rows.txt: how many rows
+// each CSV had at that checkpoint), and summary.yaml at the end. Running the
+// same command again resumes an interrupted run; the CSVs lose the rows logged
+// after the checkpoint, whose episodes the run plays again.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "coder/core/atomic_file.h"
@@ -140,7 +146,53 @@ void makeDirectories(const std::string& path) {
   }
 }
 
-// An append-only CSV with a header written once.
+const char* const kLogs[] = {"episodes.csv", "evals.csv", "train.csv", "pretrain.csv"};
+const char* const kStateMark = "loop state:\n";
+
+// log_rows.txt: the CSVs' row counts, then the loop state they belong to.
+std::string logRowsText(const std::size_t (&rows)[4], const std::string& state_text) {
+  std::string text;
+  for (int i = 0; i < 4; ++i) {
+    text += std::string(kLogs[i]) + " " + std::to_string(rows[i]) + "\n";
+  }
+  return text + kStateMark + state_text;
+}
+
+// Cuts the CSVs back to what they held at the checkpoint being resumed, if
+// log_rows.txt belongs to that checkpoint (a kill between writing it and
+// loop_state.txt leaves the rows as they are). Prints what it dropped.
+void dropRowsAfterCheckpoint(const std::string& run_dir, const std::string& state_text) {
+  const std::string path = run_dir + "/log_rows.txt";
+  if (!std::ifstream(path).good()) {
+    return;
+  }
+  const std::string text = coder::core::AtomicFile::read(path);
+  const std::size_t mark = text.find(kStateMark);
+  if (mark == std::string::npos || text.substr(mark + std::strlen(kStateMark)) != state_text) {
+    std::printf(
+        "resuming: %s is not from the checkpoint in loop_state.txt; the logs keep "
+        "every row\n",
+        path.c_str());
+    return;
+  }
+  std::istringstream in(text.substr(0, mark));
+  std::string name;
+  std::size_t rows = 0;
+  std::string dropped;
+  while (in >> name >> rows) {
+    if (std::find(std::begin(kLogs), std::end(kLogs), name) == std::end(kLogs)) {
+      throw coder::Error(path + ": unknown log '" + name + "'");
+    }
+    const std::size_t n = coder::core::CsvLog::keepRows(run_dir + "/" + name, rows);
+    if (n > 0) {
+      dropped += (dropped.empty() ? "" : ", ") + name + " " + std::to_string(n);
+    }
+  }
+  if (!dropped.empty()) {
+    std::printf("resuming: dropped the log rows written after the checkpoint (%s)\n",
+                dropped.c_str());
+  }
+}
 
 double metric(const Metrics& m, const char* key) {
   const auto it = m.find(key);
@@ -239,6 +291,9 @@ class RunObserver : public coder::core::LoopObserver {
     saved.first_success_episode = state_->first_success_episode;
     saved.first_success_wall_time = state_->first_success_wall_time;
     agent_->save(args_.run_dir + "/checkpoint.pt");
+    const std::size_t rows[4] = {episodes_.rows(), evals_.rows(), train_.rows(), pretrain_.rows()};
+    coder::core::AtomicFile::write(args_.run_dir + "/log_rows.txt",
+                                   logRowsText(rows, saved.toText()));
     coder::core::AtomicFile::write(args_.run_dir + "/loop_state.txt", saved.toText());
   }
 
@@ -313,11 +368,13 @@ int main(int argc, char** argv) {
     LoopState state;
     const std::string state_path = args.run_dir + "/loop_state.txt";
     if (std::ifstream(state_path).good()) {
-      state = LoopState::fromText(coder::core::AtomicFile::read(state_path), state_path);
+      const std::string state_text = coder::core::AtomicFile::read(state_path);
+      state = LoopState::fromText(state_text, state_path);
       agent.load(args.run_dir + "/checkpoint.pt");
       std::printf("resuming %s: episode %d, %lld updates, %llu transitions in the replay\n",
                   args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
                   static_cast<unsigned long long>(buffer.size()));
+      dropRowsAfterCheckpoint(args.run_dir, state_text);
     }
     {
       std::ofstream cmd(args.run_dir + "/command.txt", std::ios::app);

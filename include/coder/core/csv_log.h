@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <fstream>
 #include <string>
 
@@ -12,11 +13,28 @@ class CsvLog {
  public:
   /// @throws Error naming the path when it cannot be opened.
   CsvLog(const std::string& path, const std::string& header);
-  std::ofstream& row() { return out_; }
+
+  /// Starts the next row; the caller writes its fields and the "\n".
+  std::ofstream& row() {
+    ++rows_;
+    return out_;
+  }
   void flush() { out_.flush(); }
+
+  /// Data rows in the file: those it held when opened and those started since.
+  std::size_t rows() const { return rows_; }
+
+  /// Cuts the CSV at `path` back to its header and first `rows` complete data
+  /// rows, replacing the file atomically: a resumed run drops this way what it
+  /// logged after the checkpoint it resumes from, and a row a kill cut short.
+  /// A missing file, or one with no more than that, is left as it is.
+  /// @return the data rows dropped. @throws Error naming the file when it
+  ///         cannot be read or written.
+  static std::size_t keepRows(const std::string& path, std::size_t rows);
 
  private:
   std::ofstream out_;
+  std::size_t rows_ = 0;
 };
 
 }  // namespace core

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "coder/core/csv_log.h"
+
+namespace coder {
+namespace core {
+namespace {
+
+std::string tempPath(const char* name) {
+  return "/tmp/coder_test_csv_" + std::to_string(::getpid()) + "_" + name + ".csv";
+}
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void put(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+TEST(CsvLog, WritesTheHeaderOnceAndCountsRowsAcrossReopening) {
+  const std::string path = tempPath("count");
+  std::remove(path.c_str());
+  {
+    CsvLog log(path, "a,b");
+    EXPECT_EQ(log.rows(), 0U);
+    log.row() << "1,2\n";
+    log.row() << "3,4\n";
+    log.flush();
+    EXPECT_EQ(log.rows(), 2U);
+  }
+  {
+    CsvLog log(path, "a,b");
+    EXPECT_EQ(log.rows(), 2U);
+    log.row() << "5,6\n";
+  }
+  EXPECT_EQ(contents(path), "a,b\n1,2\n3,4\n5,6\n");
+  std::remove(path.c_str());
+}
+
+TEST(CsvLog, EndsARowAKillCutShortBeforeAppending) {
+  const std::string path = tempPath("torn");
+  put(path, "a,b\n1,2\n3,");
+  {
+    CsvLog log(path, "a,b");
+    EXPECT_EQ(log.rows(), 2U);
+    log.row() << "5,6\n";
+  }
+  EXPECT_EQ(contents(path), "a,b\n1,2\n3,\n5,6\n");
+  std::remove(path.c_str());
+}
+
+TEST(CsvLog, KeepRowsCutsBackToTheCheckpointsRows) {
+  const std::string path = tempPath("keep");
+  put(path, "a,b\n1,2\n3,4\n5,6\n7,");
+  EXPECT_EQ(CsvLog::keepRows(path, 1), 3U);  // two complete rows and a torn one
+  EXPECT_EQ(contents(path), "a,b\n1,2\n");
+  EXPECT_EQ(CsvLog::keepRows(path, 1), 0U);
+  EXPECT_EQ(CsvLog::keepRows(path, 5), 0U);  // fewer rows than asked: untouched
+  EXPECT_EQ(contents(path), "a,b\n1,2\n");
+  EXPECT_EQ(CsvLog::keepRows(path, 0), 1U);
+  EXPECT_EQ(contents(path), "a,b\n");
+  CsvLog log(path, "a,b");
+  EXPECT_EQ(log.rows(), 0U);
+  std::remove(path.c_str());
+  EXPECT_EQ(CsvLog::keepRows(path, 0), 0U);  // missing: nothing to do
+  EXPECT_FALSE(std::ifstream(path).good());
+}
+
+}  // namespace
+}  // namespace core
+}  // namespace coder
