@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <iterator>
+#include <sstream>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
@@ -58,6 +60,25 @@ std::size_t CsvLog::keepRows(const std::string& path, std::size_t rows) {
       static_cast<std::size_t>(std::count(tail, text.end(), '\n')) + (text.back() == '\n' ? 0 : 1);
   AtomicFile::write(path, text.substr(0, end));
   return dropped;
+}
+
+std::size_t CsvLog::keepRowsUpTo(const std::string& path, double limit) {
+  if (!std::ifstream(path).good()) {
+    return 0;
+  }
+  std::istringstream in(AtomicFile::read(path));
+  std::string line;
+  std::getline(in, line);  // the header
+  std::size_t rows = 0;
+  while (std::getline(in, line) && !in.eof()) {  // a last line without "\n" is cut short
+    char* end = nullptr;
+    const double first = std::strtod(line.c_str(), &end);
+    if (end == line.c_str() || (*end != ',' && *end != '\0') || !(first <= limit)) {
+      break;
+    }
+    ++rows;
+  }
+  return keepRows(path, rows);
 }
 
 }  // namespace core

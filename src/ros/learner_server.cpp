@@ -89,6 +89,14 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
                     << ckpt << " at " << agent_->updates()
                     << " updates (pre-trained: " << (agent_->pretrained() ? "yes" : "no") << ")");
   }
+  // A learner that died between checkpoints does again the updates after the
+  // last one, and pre-training if it had not finished: their rows go.
+  const std::size_t dropped =
+      core::CsvLog::keepRowsUpTo(run_dir_ + "/train.csv", static_cast<double>(agent_->updates())) +
+      (agent_->pretrained() ? 0 : core::CsvLog::keepRows(run_dir_ + "/pretrain.csv", 0));
+  if (dropped > 0) {
+    ROS_INFO_STREAM("learner: dropped " << dropped << " log rows written after the checkpoint");
+  }
   train_csv_ = std::make_unique<core::CsvLog>(
       run_dir_ + "/train.csv",
       "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed");

@@ -74,6 +74,22 @@ TEST(CsvLog, KeepRowsCutsBackToTheCheckpointsRows) {
   EXPECT_FALSE(std::ifstream(path).good());
 }
 
+TEST(CsvLog, KeepRowsUpToCutsAtTheFirstRowPastTheCount) {
+  const std::string path = tempPath("upto");
+  put(path, "updates,loss\n50,1\n100,2\n150,3\n200,4\n");
+  EXPECT_EQ(CsvLog::keepRowsUpTo(path, 120), 2U);
+  EXPECT_EQ(contents(path), "updates,loss\n50,1\n100,2\n");
+  EXPECT_EQ(CsvLog::keepRowsUpTo(path, 100), 0U);
+  put(path, "updates,loss\n50,1\nnot a number,2\n100,3\n100");
+  EXPECT_EQ(CsvLog::keepRowsUpTo(path, 1000), 3U);  // stops at the first it cannot read
+  EXPECT_EQ(contents(path), "updates,loss\n50,1\n");
+  put(path, "updates,loss\n50,1\n60");  // a torn last row goes even below the limit
+  EXPECT_EQ(CsvLog::keepRowsUpTo(path, 1000), 1U);
+  EXPECT_EQ(contents(path), "updates,loss\n50,1\n");
+  std::remove(path.c_str());
+  EXPECT_EQ(CsvLog::keepRowsUpTo(path, 0), 0U);
+}
+
 }  // namespace
 }  // namespace core
 }  // namespace coder

@@ -32,6 +32,11 @@ class CsvLog {
   ///         cannot be read or written.
   static std::size_t keepRows(const std::string& path, std::size_t rows);
 
+  /// keepRows() up to the last of the leading rows whose first field is a
+  /// number no greater than `limit`: a log keyed by an increasing count (a
+  /// learner's train.csv by updates) cut back to a checkpoint at that count.
+  static std::size_t keepRowsUpTo(const std::string& path, double limit);
+
  private:
   std::ofstream out_;
   std::size_t rows_ = 0;
