@@ -4,7 +4,6 @@
 #include <cstddef>
 #include <cstdlib>
 #include <iterator>
-#include <sstream>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
@@ -38,6 +37,23 @@ CsvLog::CsvLog(const std::string& path, const std::string& header) {
   rows_ = lines - 1;  // the header
 }
 
+namespace {
+
+// Replaces the file with the first `end` bytes of its `text` when that drops
+// anything; returns the lines dropped (a last one without "\n" included).
+std::size_t cutAt(const std::string& path, const std::string& text, std::size_t end) {
+  if (end >= text.size()) {
+    return 0;
+  }
+  const auto tail = text.begin() + static_cast<std::ptrdiff_t>(end);
+  const std::size_t dropped =
+      static_cast<std::size_t>(std::count(tail, text.end(), '\n')) + (text.back() == '\n' ? 0 : 1);
+  AtomicFile::write(path, text.substr(0, end));
+  return dropped;
+}
+
+}  // namespace
+
 std::size_t CsvLog::keepRows(const std::string& path, std::size_t rows) {
   if (!std::ifstream(path).good()) {
     return 0;
@@ -52,33 +68,35 @@ std::size_t CsvLog::keepRows(const std::string& path, std::size_t rows) {
     }
     end = newline + 1;
   }
-  if (end == text.size()) {
-    return 0;
-  }
-  const auto tail = text.begin() + static_cast<std::ptrdiff_t>(end);
-  const std::size_t dropped =
-      static_cast<std::size_t>(std::count(tail, text.end(), '\n')) + (text.back() == '\n' ? 0 : 1);
-  AtomicFile::write(path, text.substr(0, end));
-  return dropped;
+  return cutAt(path, text, end);
 }
 
 std::size_t CsvLog::keepRowsUpTo(const std::string& path, double limit) {
   if (!std::ifstream(path).good()) {
     return 0;
   }
-  std::istringstream in(AtomicFile::read(path));
-  std::string line;
-  std::getline(in, line);  // the header
-  std::size_t rows = 0;
-  while (std::getline(in, line) && !in.eof()) {  // a last line without "\n" is cut short
-    char* end = nullptr;
-    const double first = std::strtod(line.c_str(), &end);
-    if (end == line.c_str() || (*end != ',' && *end != '\0') || !(first <= limit)) {
+  const std::string text = AtomicFile::read(path);
+  // The end of the header, then of each complete row whose first field is a
+  // number no greater than `limit`.
+  std::size_t end = text.find('\n');
+  if (end == std::string::npos) {
+    return cutAt(path, text, 0);
+  }
+  ++end;
+  for (;;) {
+    const std::size_t newline = text.find('\n', end);
+    if (newline == std::string::npos) {  // the end, or a last row cut short
       break;
     }
-    ++rows;
+    const std::string row = text.substr(end, newline - end);
+    char* after = nullptr;
+    const double first = std::strtod(row.c_str(), &after);
+    if (after == row.c_str() || (*after != ',' && *after != '\0') || !(first <= limit)) {
+      break;
+    }
+    end = newline + 1;
   }
-  return keepRows(path, rows);
+  return cutAt(path, text, end);
 }
 
 }  // namespace core
