@@ -24,6 +24,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/coder_config.h"
@@ -146,14 +147,32 @@ void makeDirectories(const std::string& path) {
   }
 }
 
-const char* const kLogs[] = {"episodes.csv", "evals.csv", "train.csv", "pretrain.csv"};
+// The run's CSV logs: the observer opens them in this order, and log_rows.txt
+// names them.
+enum LogId { kEpisodesLog, kEvalsLog, kTrainLog, kPretrainLog, kLogCount };
+struct LogSpec {
+  const char* file;
+  const char* header;
+};
+const LogSpec kLogs[kLogCount] = {
+    {"episodes.csv", "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"},
+    {"evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed"},
+    {"train.csv", "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed"},
+    {"pretrain.csv", "iteration,loss,accuracy,elapsed"},
+};
 const char* const kStateMark = "loop state:\n";
 
+bool isLogName(const std::string& name) {
+  return std::any_of(std::begin(kLogs), std::end(kLogs),
+                     [&](const LogSpec& log) { return name == log.file; });
+}
+
 // log_rows.txt: the CSVs' row counts, then the loop state they belong to.
-std::string logRowsText(const std::size_t (&rows)[4], const std::string& state_text) {
+std::string logRowsText(const std::vector<coder::core::CsvLog>& logs,
+                        const std::string& state_text) {
   std::string text;
-  for (int i = 0; i < 4; ++i) {
-    text += std::string(kLogs[i]) + " " + std::to_string(rows[i]) + "\n";
+  for (int i = 0; i < kLogCount; ++i) {
+    text += std::string(kLogs[i].file) + " " + std::to_string(logs[i].rows()) + "\n";
   }
   return text + kStateMark + state_text;
 }
@@ -180,7 +199,7 @@ void dropRowsAfterCheckpoint(const std::string& run_dir, const std::string& stat
   std::size_t rows = 0;
   std::string dropped;
   while (in >> name >> rows) {
-    if (std::find(std::begin(kLogs), std::end(kLogs), name) == std::end(kLogs)) {
+    if (!isLogName(name)) {
       throw coder::Error(path + ": unknown log '" + name + "'");
     }
     const std::size_t n = coder::core::CsvLog::keepRows(run_dir + "/" + name, rows);
@@ -205,15 +224,13 @@ class RunObserver : public coder::core::LoopObserver {
       : args_(args),
         agent_(agent),
         state_(state),
-        episodes_(args.run_dir + "/episodes.csv",
-                  "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"),
-        evals_(args.run_dir + "/evals.csv",
-               "after_episode,successes,episodes,rate,final,updates,elapsed"),
-        train_(args.run_dir + "/train.csv",
-               "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed"),
-        pretrain_(args.run_dir + "/pretrain.csv", "iteration,loss,accuracy,elapsed"),
         start_(std::chrono::steady_clock::now()),
-        base_elapsed_(state->wall_time) {}
+        base_elapsed_(state->wall_time) {
+    logs_.reserve(kLogCount);
+    for (const LogSpec& log : kLogs) {
+      logs_.emplace_back(args.run_dir + "/" + log.file, log.header);
+    }
+  }
 
   double elapsed() const {
     return base_elapsed_ +
@@ -222,10 +239,10 @@ class RunObserver : public coder::core::LoopObserver {
 
   void onEpisode(const std::string& kind, int index, const coder::core::EpisodeOutcome& o,
                  const LoopState& state, std::int64_t updates) override {
-    episodes_.row() << kind << "," << index << "," << (o.success ? 1 : 0) << "," << o.episode_return
-                    << "," << o.steps << "," << o.wall_time << "," << state_->env_steps << ","
-                    << updates << "," << elapsed() << "\n";
-    episodes_.flush();
+    logs_[kEpisodesLog].row() << kind << "," << index << "," << (o.success ? 1 : 0) << ","
+                              << o.episode_return << "," << o.steps << "," << o.wall_time << ","
+                              << state_->env_steps << "," << updates << "," << elapsed() << "\n";
+    logs_[kEpisodesLog].flush();
     if (kind == "train" && o.success && state_->first_success_episode < 0) {
       state_->first_success_episode = state.episode;
       state_->first_success_wall_time = elapsed();
@@ -241,10 +258,11 @@ class RunObserver : public coder::core::LoopObserver {
   }
 
   void onEvaluation(int after, int successes, int episodes, bool final) override {
-    evals_.row() << after << "," << successes << "," << episodes << ","
-                 << (episodes > 0 ? static_cast<double>(successes) / episodes : 0.0) << ","
-                 << (final ? 1 : 0) << "," << agent_->updates() << "," << elapsed() << "\n";
-    evals_.flush();
+    logs_[kEvalsLog].row() << after << "," << successes << "," << episodes << ","
+                           << (episodes > 0 ? static_cast<double>(successes) / episodes : 0.0)
+                           << "," << (final ? 1 : 0) << "," << agent_->updates() << "," << elapsed()
+                           << "\n";
+    logs_[kEvalsLog].flush();
     std::printf("[%7.0f s] %s evaluation after %d episodes: %d/%d successes\n", elapsed(),
                 final ? "final" : "periodic", after, successes, episodes);
     std::fflush(stdout);
@@ -258,9 +276,9 @@ class RunObserver : public coder::core::LoopObserver {
     loss_sum_ += metric(m, "contrastive_loss");
     acc_sum_ += metric(m, "contrastive_accuracy");
     if (++count_ == 20 || iteration == total) {
-      pretrain_.row() << iteration << "," << loss_sum_ / count_ << "," << acc_sum_ / count_ << ","
-                      << elapsed() << "\n";
-      pretrain_.flush();
+      logs_[kPretrainLog].row() << iteration << "," << loss_sum_ / count_ << ","
+                                << acc_sum_ / count_ << "," << elapsed() << "\n";
+      logs_[kPretrainLog].flush();
       if (iteration % 200 == 0 || iteration == total) {
         std::printf("[%7.0f s] pretrain %4d/%d  contrastive loss %.3f  accuracy %.2f\n", elapsed(),
                     iteration, total, loss_sum_ / count_, acc_sum_ / count_);
@@ -273,11 +291,11 @@ class RunObserver : public coder::core::LoopObserver {
 
   void onUpdate(std::int64_t updates, const Metrics& m) override {
     if (updates % 50 == 0) {
-      train_.row() << updates << "," << metric(m, "critic_loss") << "," << metric(m, "actor_loss")
-                   << "," << metric(m, "alpha") << "," << metric(m, "entropy") << ","
-                   << metric(m, "mean_q") << "," << metric(m, "bc_loss") << "," << elapsed()
-                   << "\n";
-      train_.flush();
+      logs_[kTrainLog].row() << updates << "," << metric(m, "critic_loss") << ","
+                             << metric(m, "actor_loss") << "," << metric(m, "alpha") << ","
+                             << metric(m, "entropy") << "," << metric(m, "mean_q") << ","
+                             << metric(m, "bc_loss") << "," << elapsed() << "\n";
+      logs_[kTrainLog].flush();
     }
   }
 
@@ -291,9 +309,8 @@ class RunObserver : public coder::core::LoopObserver {
     saved.first_success_episode = state_->first_success_episode;
     saved.first_success_wall_time = state_->first_success_wall_time;
     agent_->save(args_.run_dir + "/checkpoint.pt");
-    const std::size_t rows[4] = {episodes_.rows(), evals_.rows(), train_.rows(), pretrain_.rows()};
     coder::core::AtomicFile::write(args_.run_dir + "/log_rows.txt",
-                                   logRowsText(rows, saved.toText()));
+                                   logRowsText(logs_, saved.toText()));
     coder::core::AtomicFile::write(args_.run_dir + "/loop_state.txt", saved.toText());
   }
 
@@ -304,7 +321,7 @@ class RunObserver : public coder::core::LoopObserver {
   const Args& args_;
   coder::learning::SacAgent* agent_;
   LoopState* state_;
-  coder::core::CsvLog episodes_, evals_, train_, pretrain_;
+  std::vector<coder::core::CsvLog> logs_;  // indexed by LogId, opened from kLogs
   std::chrono::steady_clock::time_point start_;
   double base_elapsed_;
   double loss_sum_ = 0.0, acc_sum_ = 0.0;

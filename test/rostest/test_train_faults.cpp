@@ -1,6 +1,8 @@
 // Faults in the training graph: with the learner killed the actor keeps
 // acting; a restarted learner resumes from its checkpoint without repeating
-// pre-training; the replay buffer lost nothing. With the replay buffer killed
+// pre-training; the replay buffer lost nothing. A learner that crashes
+// (SIGKILL, between checkpoints) comes back from its last checkpoint and its
+// train.csv does not log those updates twice. With the replay buffer killed
 // and restarted the actor retries its inserts and no acknowledged transition
 // is lost.
 #include <gtest/gtest.h>
@@ -12,12 +14,20 @@
 #include <coder/Stats.h>
 #include <coder/TrainingStats.h>
 
+#include <ros/master.h>
+#include <ros/network.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+
+#include <signal.h>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <mutex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "rostest_util.h"
 
@@ -106,6 +116,63 @@ void kill(const std::string& node) {
       << "rosnode kill " << node;
 }
 
+// The process id of a running node, asked of the node itself (its XML-RPC
+// getPid); -1 when it cannot be found or does not answer.
+int nodePid(const std::string& node) {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  request[1] = node;
+  std::string host;
+  std::uint32_t port = 0;
+  if (!ros::master::execute("lookupNode", request, response, payload, false) ||
+      !ros::network::splitURI(static_cast<std::string>(payload), host, port)) {
+    return -1;
+  }
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue args, result;
+  args[0] = ros::this_node::getName();
+  if (!client.execute("getPid", args, result) ||
+      result.getType() != XmlRpc::XmlRpcValue::TypeArray || result.size() < 3 ||
+      static_cast<int>(result[0]) != 1) {
+    return -1;
+  }
+  return static_cast<int>(result[2]);
+}
+
+// Whether process `pid` has ended (a zombie nobody reaped has, too).
+bool processGone(int pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  if (!std::getline(in, stat)) {
+    return true;
+  }
+  const std::size_t name_end = stat.rfind(')');
+  return name_end != std::string::npos && stat.size() > name_end + 2 &&
+         (stat[name_end + 2] == 'Z' || stat[name_end + 2] == 'X');
+}
+
+// A crash: SIGKILL, no shutdown handler runs, nothing is checkpointed, and
+// the master is not told (subscribers keep trying the dead node's address
+// until a new node takes its name).
+void crash(const std::string& node) {
+  const int pid = nodePid(node);
+  ASSERT_GT(pid, 0) << "no process id for " << node;
+  ASSERT_EQ(::kill(pid, SIGKILL), 0) << "kill -9 " << pid << " (" << node << ")";
+  ASSERT_TRUE(waitFor([&] { return processGone(pid); }, 10.0)) << node << " outlived SIGKILL";
+}
+
+// The first column (updates) of the learner's train.csv.
+std::vector<long> trainLogUpdates(const std::string& run_dir) {
+  std::ifstream in(run_dir + "/train.csv");
+  std::vector<long> updates;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    updates.push_back(std::stol(line.substr(0, line.find(','))));
+  }
+  return updates;
+}
+
 // Starts the node again under its old name; it reads the same parameters.
 // The node binaries sit next to this test's (rosrun's search would follow
 // the workspace's symlink to the package root in circles).
@@ -153,7 +220,36 @@ TEST(TrainFaults, LearnerAndReplayBufferRestartsLoseNothing) {
   EXPECT_EQ(after_learner.demo_transitions, before_learner.demo_transitions);
   EXPECT_GE(after_learner.online_transitions, before_learner.online_transitions);
 
-  // 2. The replay buffer dies and comes back: acknowledged transitions are
+  // 2. The learner crashes between checkpoints (every 20 updates; stats and
+  // train.csv rows every 5) and comes back from the last one; the rows it
+  // logged past it go, so each update count is logged once, in order.
+  std::string run_dir;
+  ASSERT_TRUE(ros::param::get("~run_dir", run_dir)) << "the test needs ~run_dir";
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const std::uint64_t n = graph.lastStats().updates;
+        return n >= first.updates + 20 && n % 20 != 0;
+      },
+      120.0))
+      << "the restarted learner did not train on: " << graph.lastStats().updates << " updates";
+  const std::uint64_t at_crash = graph.lastStats().updates;
+  crash("/learner");
+  graph.forget();
+  restart("learner");
+  ASSERT_TRUE(waitFor([&] { return graph.statsSinceForget() >= 2; }, 120.0))
+      << "no stats from the learner restarted after the crash";
+  const coder::TrainingStats after_crash = graph.firstStatsSinceForget();
+  EXPECT_GE(after_crash.updates + 20, at_crash)
+      << "the learner came back from an older checkpoint than its last";
+  EXPECT_FALSE(graph.sawPretrainingSinceForget()) << "the crashed learner pre-trained again";
+  const std::vector<long> logged = trainLogUpdates(run_dir);
+  ASSERT_FALSE(logged.empty()) << run_dir << "/train.csv has no rows";
+  for (std::size_t i = 1; i < logged.size(); ++i) {
+    ASSERT_LT(logged[i - 1], logged[i]) << "train.csv row " << i + 1 << " after row " << i
+                                        << ": update counts logged twice or out of order";
+  }
+
+  // 3. The replay buffer dies and comes back: acknowledged transitions are
   // all there, and the actor's inserts go through again.
   const coder::ReplayStats before_replay = replayStats();
   kill("/replay_buffer");
