@@ -4,8 +4,9 @@
 # killed with SIGKILL after a checkpoint resumes without repeating its
 # demonstrations or pre-training, or logging an episode twice; bad --precision / --updates-per-step
 # values and malformed options are refused (both tools); coder_sim_view
-# replays a run's checkpoint; coder_bench_replay leaves a directory that is
-# not its own alone; the benchmarks name bad input instead of aborting;
+# replays a run's checkpoint and traces it step by step; coder_bench_replay
+# leaves a directory that is not its own alone; the benchmarks name bad input
+# instead of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
@@ -106,11 +107,22 @@ echo "ok: resumed after SIGKILL"
 # coder_sim_view acts with a run's checkpoint and draws what the cameras saw.
 view=$(dirname "$exe")/coder_sim_view
 out=$("$view" --task reach --seed 3 --checkpoint "$scratch/coder/checkpoint.pt" \
-  --config "$src/test/data/smoke_coder.yaml" --out "$scratch/view" 2>&1) ||
+  --config "$src/test/data/smoke_coder.yaml" --out "$scratch/view" --trace "$scratch/trace.csv" 2>&1) ||
   fail "sim_view with a checkpoint: $out"
 grep -q "^task reach seed 3 policy $scratch/coder/checkpoint.pt: .* after 50 steps" <<<"$out" ||
   fail "sim_view: unexpected output: $out"
 [ -s "$scratch/view.png" ] || fail "sim_view: no contact sheet"
+# The trace: a header naming the block's position, the state after reset and
+# one row per step, each with as many fields as the header.
+head -n 1 "$scratch/trace.csv" | grep -q "^step,action_x,.*,tcp_z,aperture,goal_x,goal_y,goal_z,block_x,block_y,block_z,success$" ||
+  fail "sim_view trace header: $(head -n 1 "$scratch/trace.csv")"
+[ "$(wc -l < "$scratch/trace.csv")" = 52 ] || fail "sim_view trace: $(wc -l < "$scratch/trace.csv") lines, not a header and 51 rows"
+awk -F, 'NR == 1 { n = NF } NF != n || (NR > 1 && $1 != NR - 2) { exit 1 }' "$scratch/trace.csv" ||
+  fail "sim_view trace: rows out of step or of the wrong width"
+status=0
+out=$("$view" --task reach --out "$scratch/v4" --trace "$scratch/no_such_dir/t.csv" 2>&1) || status=$?
+[ "$status" -eq 1 ] && grep -qF "cannot write the trace file '$scratch/no_such_dir/t.csv'" <<<"$out" ||
+  fail "sim_view with an unwritable trace: status $status, output: $out"
 status=0
 out=$("$view" --task reach --policy "$scratch/no_such_policy.pt" --out "$scratch/v2" 2>&1) ||
   status=$?

@@ -1,11 +1,13 @@
 // coder_sim_view: runs one simulated episode and saves what the agent sees.
 // Usage: coder_sim_view --task pickup [--seed 0] [--policy expert|random|<policy.pt>]
 //                       [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]
-//                       [--out docs/sim_pickup] [--every 5] [--scale 3]
+//                       [--out docs/sim_pickup] [--every 5] [--scale 3] [--trace F.csv]
 // Writes <out>.png (a contact sheet: both cameras side by side, every Nth
 // step) and <out>.avi (every step), and prints the episode's outcome. A
 // policy file (as the learner publishes it) or a training checkpoint acts
-// deterministically, as in evaluation episodes.
+// deterministically, as in evaluation episodes. --trace also writes a CSV
+// with a row per step: the action, the TCP and finger aperture, the task's
+// goal, every free object's position, and the success detector.
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -15,6 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <fstream>
 #include <memory>
 #include <random>
 #include <string>
@@ -22,6 +25,7 @@
 
 #include "coder/core/coder_config.h"
 #include "coder/core/command_line.h"
+#include "coder/core/error.h"
 #include "coder/learning/policy.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
@@ -32,7 +36,60 @@ namespace {
 const char* const kUsage =
     "usage: coder_sim_view --task T [--seed S] [--policy expert|random|<policy.pt>]\n"
     "                      [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]\n"
-    "                      [--out sim_view] [--every 5] [--scale 3] [--root <package dir>]\n";
+    "                      [--out sim_view] [--every 5] [--scale 3] [--root <package dir>]\n"
+    "                      [--trace <file.csv>]\n";
+
+// Per-step state of an episode, for looking at what a policy did in numbers.
+class Trace {
+ public:
+  Trace(const std::string& path, const coder::sim::XarmSim& sim) : out_(path) {
+    if (!out_) {
+      throw coder::Error("cannot write the trace file '" + path + "'");
+    }
+    const mjModel* m = sim.mujoco().model();
+    for (int b = 1; b < m->nbody; ++b) {
+      const int j = m->body_jntadr[b];
+      if (j >= 0 && m->jnt_type[j] == mjJNT_FREE) {
+        bodies_.push_back(b);
+      }
+    }
+    out_ << "step,action_x,action_y,action_z,action_gripper,tcp_x,tcp_y,tcp_z,aperture,goal_x,"
+            "goal_y,goal_z";
+    for (int b : bodies_) {
+      const char* name = mj_id2name(m, mjOBJ_BODY, b);
+      const std::string n = name != nullptr ? name : "body" + std::to_string(b);
+      out_ << "," << n << "_x," << n << "_y," << n << "_z";
+    }
+    out_ << ",success\n";
+  }
+
+  // The state after `action` (none for the state after reset).
+  void row(const coder::sim::XarmSim& sim, const coder::core::Action* action, bool success) {
+    out_ << sim.stepsTaken();
+    for (int i = 0; i < 4; ++i) {
+      out_ << ",";
+      if (action != nullptr) {
+        out_ << (i == 0 ? action->dx : i == 1 ? action->dy : i == 2 ? action->dz : action->gripper);
+      }
+    }
+    const coder::sim::ArmReadout arm = sim.arm();
+    const std::array<double, 3> goal = sim.goal();
+    out_ << "," << arm.tcp[0] << "," << arm.tcp[1] << "," << arm.tcp[2] << "," << arm.aperture
+         << "," << goal[0] << "," << goal[1] << "," << goal[2];
+    const mjData* d = sim.mujoco().data();
+    for (int b : bodies_) {
+      out_ << "," << d->xpos[3 * b] << "," << d->xpos[3 * b + 1] << "," << d->xpos[3 * b + 2];
+    }
+    out_ << "," << (success ? 1 : 0) << "\n";
+    if (!out_) {
+      throw coder::Error("writing the trace file failed");
+    }
+  }
+
+ private:
+  std::ofstream out_;
+  std::vector<int> bodies_;
+};
 
 // Both cameras of a 6 x S x S observation side by side, BGR, upscaled.
 cv::Mat sideBySide(const std::vector<std::uint8_t>& obs, int side, int scale) {
@@ -61,6 +118,7 @@ int main(int argc, char** argv) {
   std::string out = "sim_view";
   std::string root = CODER_SOURCE_DIR;
   std::string checkpoint;
+  std::string trace_path;
   std::string config_path = std::string(CODER_SOURCE_DIR) + "/config/coder.yaml";
   std::uint64_t seed = 0;
   int every = 5;
@@ -86,6 +144,8 @@ int main(int argc, char** argv) {
           checkpoint = cl.value();
         } else if (key == "--config") {
           config_path = cl.value();
+        } else if (key == "--trace") {
+          trace_path = cl.value();
         } else {
           cl.unknown();
         }
@@ -113,6 +173,11 @@ int main(int argc, char** argv) {
     sim->reset(seed);
     const int side = sim->config().image_size;
     std::vector<cv::Mat> frames{sideBySide(sim->observation(), side, scale)};
+    std::unique_ptr<Trace> trace;
+    if (!trace_path.empty()) {
+      trace = std::make_unique<Trace>(trace_path, *sim);
+      trace->row(*sim, nullptr, false);
+    }
     std::mt19937 rng(static_cast<unsigned>(seed));
     std::uniform_real_distribution<float> u(-1.0F, 1.0F);
     coder::sim::SimStep result;
@@ -130,6 +195,9 @@ int main(int argc, char** argv) {
       }
       result = sim->step(a);
       success = success || result.success;
+      if (trace) {
+        trace->row(*sim, &a, result.success);
+      }
       frames.push_back(sideBySide(sim->observation(), side, scale));
     }
     cv::VideoWriter video(out + ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
