@@ -67,7 +67,7 @@ std::string blockXml() {
       << "      <freejoint name=\"block_joint\"/>\n"
       << "      <geom name=\"block\" type=\"box\" size=\"" << kBlockHalf << " " << kBlockHalf << " "
       << kBlockHalf << "\" mass=\"0.05\" rgba=\"0.85 0.1 0.1 1\" friction=\"1.5 0.01 "
-      << "0.001\" condim=\"4\"/>\n"
+      << "0.001\" condim=\"4\" " << kRigidContact << "/>\n"
       << "    </body>\n";
   return out.str();
 }

@@ -50,7 +50,7 @@ std::string buildScene(const SimConfig& c, const UrdfMjcf& robot, const Task& ta
     << "diffuse=\"0.45 0.45 0.45\" specular=\"0 0 0\" castshadow=\""
     << (c.shadows ? "true" : "false") << "\"/>\n"
     << "    <geom name=\"table\" type=\"box\" pos=\"0.3 0 -0.02\" size=\"0.55 0.6 0.02\" "
-    << "rgba=\"0.45 0.42 0.4 1\"/>\n"
+    << kRigidContact << " rgba=\"0.45 0.42 0.4 1\"/>\n"
     << "    <geom name=\"tray\" type=\"box\" pos=\"" << tray_x << " " << tray_y
     << " 0.001\" size=\"" << half_x << " " << half_y
     << " 0.001\" rgba=\"0.62 0.66 0.7 1\" contype=\"0\" conaffinity=\"0\"/>\n"

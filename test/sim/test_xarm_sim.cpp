@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 
 #include "coder/core/error.h"
 #include "coder/sim/xarm_sim.h"
@@ -128,6 +131,35 @@ TEST(XarmSim, GripperCommandSetsTheAperture) {
     sim->step(core::Action{0, 0, 0, 1});
   }
   EXPECT_NEAR(sim->arm().aperture, 2 * sim->config().finger_open, 0.005);
+}
+
+// The arm pressing down on the block with its fingers (closed, or open with
+// one finger over the block) squeezes it against the table: the table holds
+// it up, as a real one would, instead of the block sinking into it.
+TEST(XarmSim, PressingOnTheBlockDoesNotPushItIntoTheTable) {
+  auto sim = XarmSim::fromPackage(kRoot, "pickup", false);
+  for (const auto& [gripper, offset] :
+       {std::pair<float, double>{-1.0F, 0.0}, std::pair<float, double>{1.0F, 0.04}}) {
+    sim->reset(7);
+    const auto block = sim->goal();  // pickup's goal is the block
+    const std::array<double, 3> above{block[0], block[1] + offset, 0.12};
+    for (int i = 0; i < 30; ++i) {
+      const auto tcp = sim->arm().tcp;
+      auto axis = [&](int k) {
+        return static_cast<float>(
+            std::clamp((above[k] - tcp[k]) / sim->config().step_size, -1.0, 1.0));
+      };
+      sim->step(core::Action{axis(0), axis(1), axis(2), gripper});
+    }
+    double lowest = sim->goal()[2];
+    for (int i = 0; i < 25; ++i) {
+      sim->step(core::Action{0, 0, -1, gripper});
+      lowest = std::min(lowest, sim->goal()[2]);
+    }
+    EXPECT_GT(lowest, block[2] - 0.004)
+        << "gripper " << gripper << ": the block's centre went from " << block[2] << " m down to "
+        << lowest << " m (TCP at " << sim->arm().tcp[2] << " m)";
+  }
 }
 
 TEST(XarmSim, BadActionsAreRejectedWithoutChangingState) {

@@ -21,6 +21,14 @@ struct ArmReadout {
   double step_size = 0.05;      ///< [m] displacement of a full action
 };
 
+/// MJCF contact parameters of the table and of the rigid objects on it.
+/// MuJoCo's default contacts are as soft as the weld that drives the arm to
+/// its target, so where the two conflict (the fingers pressing a block down)
+/// the block sank up to 2 cm into the table; with these (impedance 0.99-0.999,
+/// time constant 0.004 s = 2 physics steps) it sinks about 1 mm and the
+/// fingers are stopped or pushed aside instead, as by a real table.
+inline constexpr const char* kRigidContact = "solimp=\"0.99 0.999 0.001\" solref=\"0.004 1\"";
+
 /// One of the paper's tasks: its objects, randomisation, success detector and
 /// scripted expert. Success gives the sparse reward 1 and ends the episode.
 class Task {
