@@ -66,11 +66,12 @@ class Trace {
   // The state after `action` (none for the state after reset).
   void row(const coder::sim::XarmSim& sim, const coder::core::Action* action, bool success) {
     out_ << sim.stepsTaken();
-    for (int i = 0; i < 4; ++i) {
-      out_ << ",";
-      if (action != nullptr) {
-        out_ << (i == 0 ? action->dx : i == 1 ? action->dy : i == 2 ? action->dz : action->gripper);
+    if (action != nullptr) {
+      for (float value : action->toArray()) {
+        out_ << "," << value;
       }
+    } else {
+      out_ << std::string(coder::core::Action::kSize, ',');
     }
     const coder::sim::ArmReadout arm = sim.arm();
     const std::array<double, 3> goal = sim.goal();
