@@ -1,9 +1,10 @@
 # CoDER algorithm: one set of hyperparameters for every task, as in the paper.
 # Loaded by coder::CoderConfig::load; unknown keys and out-of-range values are
 # rejected with the file and key named. Absent keys keep the built-in defaults,
-# which are the values below except two: the built-in CoderConfig is the plain
-# method in fp32 with 1 update per step; this file sets precision auto and
-# 4 updates per step, the protocol of docs/RESULTS.md.
+# which are the values below except three: the built-in CoderConfig is the
+# plain method in fp32 with 1 update per step, sampling batches uniformly; this
+# file sets precision auto, 4 updates per step and half of every batch from the
+# demos, the protocol of docs/RESULTS.md.
 
 device: cpu          # cpu | cuda (cuda needs a CUDA LibTorch and a GPU)
 precision: auto      # fp32 | bf16 | auto (bf16 where the CPU has native bf16, e.g. avx512_bf16, else fp32).

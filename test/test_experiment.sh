@@ -51,7 +51,7 @@ done
 
 for method in coder rad bc; do
   dir=$scratch/$method
-  "$exe" "${common[@]}" --method "$method" --run-dir "$dir" > "$dir.log" 2>&1 ||
+  "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 --run-dir "$dir" > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
   for f in episodes.csv evals.csv summary.yaml checkpoint.pt loop_state.txt; do
     [ -s "$dir/$f" ] || fail "$method: $f missing"
@@ -64,6 +64,11 @@ done
 [ "$(grep -c '^demo,' "$scratch/coder/episodes.csv")" = 2 ] || fail "coder: expected 2 demo episodes"
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
 [ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
+# The summary gives the demo share only where SAC samples demos.
+for m in coder:0.5 rad:0 bc:0; do
+  grep -q "^demo_fraction: ${m#*:}$" "$scratch/${m%%:*}/summary.yaml" ||
+    fail "${m%%:*}: summary.yaml does not say demo_fraction: ${m#*:}"
+done
 
 # Resume: kill after an online episode the last checkpoint does not cover
 # (checkpoints after episodes 2, 4, 6), then run again: the run goes on from
