@@ -1,15 +1,18 @@
 #!/usr/bin/env python3
 """Sums up move episodes traced by `coder_sim_view --task move --trace F.csv`.
 
-Usage: scripts/move_traces.py <trace.csv> ...
+Usage: scripts/move_traces.py [--plot goals.png] <trace.csv> ...
 
 Per episode (the seed is read from a number in the file name): whether it
 succeeded and at which step, when the block was first lifted (centre more
 than 1.5 cm above its resting height), the block-to-goal distance in the
 table plane then, the closest it came after, at the end, the median height
 of the block while lifted, whether it was still lifted at the end, and the
-lowest its centre went (resting: 0.02 m; lower means pushed into the table).
-Then the failures by kind: never lifted, lifted and lost, lifted and held.
+lowest its centre went (resting: 0.02 m; lower means pushed into the table),
+and where the goal was. Then the failures by kind (never lifted, lifted and
+lost, lifted and held), and the successes by where the goal was across the
+tray (y) and along it (x), and by how far the block had to go. --plot draws
+each episode's goal and block start on the tray, successes and failures apart.
 """
 import csv
 import math
@@ -45,7 +48,33 @@ def episode(path):
         "lifted_steps": len(lifted),
         "held_at_end": v(rows[-1], "block_z") > LIFTED,
         "lowest_z": min(v(r, "block_z") for r in rows),
+        "goal_x": v(rows[0], "goal_x"),
+        "goal_y": v(rows[0], "goal_y"),
+        "start_dist": dist[0],
     }
+
+
+# Bands of the summary by goal position and distance [m]; move's goal range is
+# config/tasks/move.yaml's goal_x, goal_y.
+BANDS = {
+    "goal_y": [-0.16, -0.10, -0.05, 0.0, 0.05, 0.10, 0.16],
+    "goal_x": [0.28, 0.34, 0.40, 0.46, 0.52],
+    "start_dist": [0.10, 0.15, 0.20, 0.25, 0.50],
+}
+
+
+def bands(eps, key):
+    edges = BANDS[key]
+    cells = []
+    for i, (low, high) in enumerate(zip(edges, edges[1:])):
+        last = i == len(edges) - 2
+        inside = [e for e in eps if low <= e[key] < high or (last and e[key] == high)]
+        cells.append(f"[{low:.2f}, {high:.2f}{']' if last else ')'} "
+                     f"{sum(e['success'] for e in inside)}/{len(inside)}")
+    outside = [e for e in eps if not edges[0] <= e[key] <= edges[-1]]
+    if outside:
+        cells.append(f"outside {sum(e['success'] for e in outside)}/{len(outside)}")
+    return ", ".join(cells)
 
 
 def cell(x):
@@ -56,7 +85,44 @@ def cell(x):
     return f"{x:.3f}" if isinstance(x, float) else str(x)
 
 
-def main(paths):
+def plot(eps, blocks, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    # The tray (config/sim.yaml's box_min, box_max), y across and x up the page.
+    ax.add_patch(plt.Rectangle((-0.20, 0.23), 0.40, 0.34, fill=False, color="0.5"))
+    for ok, colour, label in ((True, "tab:green", "success"), (False, "tab:red", "failure")):
+        sel = [(e, b) for e, b in zip(eps, blocks) if e["success"] == ok]
+        ax.scatter([e["goal_y"] for e, _ in sel], [e["goal_x"] for e, _ in sel], c=colour,
+                   label=f"goal, {label} ({len(sel)})")
+        for e, b in sel:
+            ax.plot([b[1], e["goal_y"]], [b[0], e["goal_x"]], color=colour, alpha=0.25, lw=0.8)
+    ax.set_xlabel("y [m] (the shoulder camera is at y = -0.45)")
+    ax.set_ylabel("x [m] (away from the robot)")
+    ax.set_xlim(0.22, -0.22)
+    ax.set_ylim(0.21, 0.66)
+    ax.set_aspect("equal")
+    ax.legend(loc="upper center", fontsize=8, ncol=2)
+    ax.set_title("move: goals (dots) and block starts (line ends), tray outlined", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+
+
+def start_of_block(path):
+    row = next(csv.DictReader(open(path)))
+    return float(row["block_x"]), float(row["block_y"])
+
+
+def main(args):
+    plot_path = None
+    if args[:1] == ["--plot"]:
+        if len(args) < 2:
+            raise SystemExit("--plot needs a file name")
+        plot_path, args = args[1], args[2:]
+    paths = args
     if not paths:
         raise SystemExit(__doc__.strip().splitlines()[2])
     eps = [episode(p) for p in paths]
@@ -75,6 +141,11 @@ def main(paths):
     sunk = [e for e in eps if e["lowest_z"] < 0.015]
     print(f"block pushed more than 5 mm into the table in {len(sunk)} "
           f"({sum(not e['success'] for e in sunk)} of them failures)")
+    for key in BANDS:
+        print(f"successes by {key}: {bands(eps, key)}")
+    if plot_path:
+        plot(eps, [start_of_block(p) for p in paths], plot_path)
+        print(f"plot: {plot_path}")
 
 
 if __name__ == "__main__":

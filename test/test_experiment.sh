@@ -124,6 +124,23 @@ head -n 1 "$scratch/trace.csv" | grep -q "^step,action_x,.*,tcp_z,aperture,goal_
 [ "$(wc -l < "$scratch/trace.csv")" = 52 ] || fail "sim_view trace: $(wc -l < "$scratch/trace.csv") lines, not a header and 51 rows"
 awk -F, 'NR == 1 { n = NF } NF != n || (NR > 1 && $1 != NR - 2) { exit 1 }' "$scratch/trace.csv" ||
   fail "sim_view trace: rows out of step or of the wrong width"
+# scripts/move_traces.py sums up move traces: the scripted expert succeeds,
+# lifting the block, and the summary places it in one band of each kind.
+"$view" --task move --seed 5 --policy expert --out "$scratch/move5" --every 50 \
+  --trace "$scratch/move5.csv" > /dev/null 2>&1 || fail "sim_view: no move trace"
+out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/move5.csv" 2>&1) ||
+  fail "move_traces.py: $out"
+grep -q "^episodes 1, successes 1 (0 without lifting the block)$" <<<"$out" &&
+  grep -q "^failures 0: never lifted 0, lifted and lost 0, lifted and held 0$" <<<"$out" ||
+  fail "move_traces.py on the expert: $out"
+for key in goal_y goal_x start_dist; do
+  [ "$(grep "^successes by $key: " <<<"$out" | grep -o ' 1/1' | wc -l)" = 1 ] ||
+    fail "move_traces.py: the expert's episode is not in one $key band: $out"
+done
+out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/coder/episodes.csv" 2>&1) &&
+  fail "move_traces.py took episodes.csv for a trace"
+grep -qF "$scratch/coder/episodes.csv: not a move trace (no block_x" <<<"$out" ||
+  fail "move_traces.py on episodes.csv: $out"
 status=0
 out=$("$view" --task reach --out "$scratch/v4" --trace "$scratch/no_such_dir/t.csv" 2>&1) || status=$?
 [ "$status" -eq 1 ] && grep -qF "cannot write the trace file '$scratch/no_such_dir/t.csv'" <<<"$out" ||
