@@ -347,6 +347,12 @@ int main(int argc, char** argv) {
     if (args.demo_fraction >= 0.0) {
       config.replay.demo_fraction = args.demo_fraction;
     }
+    // The demo share applies only where SAC samples demos: not to RAD or a
+    // run without demos (the buffer then samples uniformly anyway) nor to BC
+    // (no SAC batches), so their config, and summary.yaml, say 0.
+    if (args.method != "coder" || args.demos == 0) {
+      config.replay.demo_fraction = 0.0;
+    }
     if (args.threads > 0) {
       config.threads = args.threads;
     }
@@ -412,17 +418,13 @@ int main(int argc, char** argv) {
     const bool was_finished = state.finished;
     loop.run(&state);
     if (!was_finished) {
-      // The demo share applies only where SAC samples demos: not to RAD (no
-      // demos) nor to BC (no SAC batches), whose summaries say 0.
-      const double demo_fraction =
-          args.method == "coder" && args.demos > 0 ? config.replay.demo_fraction : 0.0;
       std::ofstream summary(args.run_dir + "/summary.yaml");
       summary << "task: " << args.task << "\nmethod: " << args.method << "\ndemos: " << args.demos
               << "\npretrain: " << (options.pretrain ? "true" : "false")
               << "\naugmentation: " << (args.augment ? "true" : "false")
               << "\nprecision: " << config.precision
               << "\nupdates_per_step: " << config.sac.updates_per_step
-              << "\ndemo_fraction: " << demo_fraction << "\nseed: " << args.seed
+              << "\ndemo_fraction: " << config.replay.demo_fraction << "\nseed: " << args.seed
               << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
               << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
