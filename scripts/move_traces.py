@@ -9,7 +9,7 @@ than 1.5 cm above its resting height), the block-to-goal distance in the
 table plane then, the closest it came after, at the end, the median height
 of the block while lifted, whether it was still lifted at the end, and the
 lowest its centre went (resting: 0.02 m; lower means pushed into the table),
-and where the goal was. Then the failures by kind (never lifted, lifted and
+where the block started and where the goal was. Then the failures by kind (never lifted, lifted and
 lost, lifted and held), and the successes by where the goal was across the
 tray (y) and along it (x), and by how far the block had to go. --plot draws
 each episode's goal and block start on the tray, successes and failures apart.
@@ -48,6 +48,8 @@ def episode(path):
         "lifted_steps": len(lifted),
         "held_at_end": v(rows[-1], "block_z") > LIFTED,
         "lowest_z": min(v(r, "block_z") for r in rows),
+        "block_x0": v(rows[0], "block_x"),
+        "block_y0": v(rows[0], "block_y"),
         "goal_x": v(rows[0], "goal_x"),
         "goal_y": v(rows[0], "goal_y"),
         "start_dist": dist[0],
@@ -85,7 +87,7 @@ def cell(x):
     return f"{x:.3f}" if isinstance(x, float) else str(x)
 
 
-def plot(eps, blocks, path):
+def plot(eps, path):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -95,11 +97,12 @@ def plot(eps, blocks, path):
     # The tray (config/sim.yaml's box_min, box_max), y across and x up the page.
     ax.add_patch(plt.Rectangle((-0.20, 0.23), 0.40, 0.34, fill=False, color="0.5"))
     for ok, colour, label in ((True, "tab:green", "success"), (False, "tab:red", "failure")):
-        sel = [(e, b) for e, b in zip(eps, blocks) if e["success"] == ok]
-        ax.scatter([e["goal_y"] for e, _ in sel], [e["goal_x"] for e, _ in sel], c=colour,
+        sel = [e for e in eps if e["success"] == ok]
+        ax.scatter([e["goal_y"] for e in sel], [e["goal_x"] for e in sel], c=colour,
                    label=f"goal, {label} ({len(sel)})")
-        for e, b in sel:
-            ax.plot([b[1], e["goal_y"]], [b[0], e["goal_x"]], color=colour, alpha=0.25, lw=0.8)
+        for e in sel:
+            ax.plot([e["block_y0"], e["goal_y"]], [e["block_x0"], e["goal_x"]], color=colour,
+                    alpha=0.25, lw=0.8)
     ax.set_xlabel("y [m] (the shoulder camera is at y = -0.45)")
     ax.set_ylabel("x [m] (away from the robot)")
     ax.set_xlim(0.22, -0.22)
@@ -111,21 +114,15 @@ def plot(eps, blocks, path):
     fig.savefig(path, dpi=100)
 
 
-def start_of_block(path):
-    row = next(csv.DictReader(open(path)))
-    return float(row["block_x"]), float(row["block_y"])
-
-
 def main(args):
     plot_path = None
     if args[:1] == ["--plot"]:
         if len(args) < 2:
             raise SystemExit("--plot needs a file name")
         plot_path, args = args[1], args[2:]
-    paths = args
-    if not paths:
+    if not args:
         raise SystemExit(__doc__.strip().splitlines()[2])
-    eps = [episode(p) for p in paths]
+    eps = [episode(p) for p in args]
     keys = list(eps[0])
     print(" ".join(keys))
     for e in eps:
@@ -144,7 +141,7 @@ def main(args):
     for key in BANDS:
         print(f"successes by {key}: {bands(eps, key)}")
     if plot_path:
-        plot(eps, [start_of_block(p) for p in paths], plot_path)
+        plot(eps, plot_path)
         print(f"plot: {plot_path}")
 
 
