@@ -5,7 +5,8 @@
 # demonstrations or pre-training, or logging an episode twice; bad --precision / --updates-per-step
 # values and malformed options are refused (both tools); coder_sim_view
 # replays a run's checkpoint and traces it step by step; coder_bench_replay
-# leaves a directory that is not its own alone; the benchmarks name bad input
+# leaves a directory that is not its own alone; a finished run extends to more
+# episodes; the benchmarks name bad input
 # instead of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
@@ -108,6 +109,32 @@ fi
 awk -F, 'NR > 2 && $1 <= last { exit 1 } { last = $1 }' "$dir/train.csv" ||
   fail "resume: train.csv updates not increasing"
 echo "ok: resumed after SIGKILL"
+
+# A finished run given more episodes trains on from its checkpoint (no demos
+# or pre-training again) and evaluates its final policy a second time; one
+# given no more, or a BC run, stays as it is.
+dir=$scratch/extend
+cp -r "$scratch/coder" "$dir"
+"$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" > "$dir.log" 2>&1 ||
+  { cat "$dir.log"; fail "extended run exited non-zero"; }
+grep -qF "extending $dir: it finished after 2 training episodes; training on to 3" "$dir.log" ||
+  fail "extend: no 'extending' line: $(cat "$dir.log")"
+if grep -qE '^\[ *[0-9]+ s\] (pretrain|demo) ' "$dir.log"; then
+  fail "extend: repeated demonstrations or pre-training"
+fi
+grep -q "^training_episodes: 3$" "$dir/summary.yaml" || fail "extend: summary.yaml not of 3 episodes"
+[ "$(awk -F, '$1 == "train" { print $2 }' "$dir/episodes.csv" | tr '\n' ' ')" = "1 2 3 " ] ||
+  fail "extend: training episodes logged $(awk -F, '$1 == "train" { printf "%s ", $2 }' "$dir/episodes.csv")"
+[ "$(awk -F, '$5 == 1 { printf "%s ", $1 }' "$dir/evals.csv")" = "2 3 " ] ||
+  fail "extend: final evaluations after $(awk -F, '$5 == 1 { printf "%s ", $1 }' "$dir/evals.csv")"
+for again in "coder --episodes 3:$dir" "coder --episodes 2:$dir" "bc --episodes 5:$scratch/bc"; do
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$("$exe" "${common[@]}" --method ${again%%:*} --run-dir "${again#*:}" 2>&1) ||
+    fail "--method ${again%%:*} on a finished run: $out"
+  grep -qF "${again#*:} already finished; see summary.yaml" <<<"$out" ||
+    fail "--method ${again%%:*} on a finished run did not leave it: $out"
+done
+echo "ok: a finished run extends to more episodes"
 
 # coder_sim_view acts with a run's checkpoint and draws what the cameras saw.
 view=$(dirname "$exe")/coder_sim_view
@@ -252,4 +279,4 @@ out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "
 [ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
   fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
-echo "8 passed, 0 failed"
+echo "10 passed, 0 failed"

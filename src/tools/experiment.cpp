@@ -11,7 +11,10 @@
 // the replay log, checkpoint.pt + loop_state.txt (+ log_rows.txt: how many rows
 // each CSV had at that checkpoint), and summary.yaml at the end. Running the
 // same command again resumes an interrupted run; the CSVs lose the rows logged
-// after the checkpoint, whose episodes the run plays again.
+// after the checkpoint, whose episodes the run plays again. A finished CoDER or
+// RAD run given more --episodes than it trained goes on training from its last
+// checkpoint to the new count and evaluates its final policy again (evals.csv
+// then holds both final evaluations; summary.yaml is the later one's).
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -398,6 +401,13 @@ int main(int argc, char** argv) {
                   args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
                   static_cast<unsigned long long>(buffer.size()));
       dropRowsAfterCheckpoint(args.run_dir, state_text);
+      if (state.finished && args.method != "bc" && args.episodes > state.episode) {
+        std::printf(
+            "extending %s: it finished after %d training episodes; training on to %d, then a "
+            "second final evaluation\n",
+            args.run_dir.c_str(), state.episode, args.episodes);
+        state.finished = false;
+      }
     }
     {
       std::ofstream cmd(args.run_dir + "/command.txt", std::ios::app);
