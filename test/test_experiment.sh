@@ -164,6 +164,14 @@ for key in goal_y goal_x start_dist; do
   [ "$(grep "^successes by $key: " <<<"$out" | grep -o ' 1/1' | wc -l)" = 1 ] ||
     fail "move_traces.py: the expert's episode is not in one $key band: $out"
 done
+out=$(/usr/bin/python3 "$src/scripts/move_traces.py" --plot "$scratch/goals.png" "$scratch/move5.csv" 2>&1) &&
+  grep -qx "plot: $scratch/goals.png" <<<"$out" && [ -s "$scratch/goals.png" ] ||
+  fail "move_traces.py --plot: $out"
+for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--plot goals.png]"; do
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$(/usr/bin/python3 "$src/scripts/move_traces.py" ${bad%%:*} 2>&1) && fail "move_traces.py '${bad%%:*}' exited 0"
+  grep -qF -- "${bad#*:}" <<<"$out" || fail "move_traces.py '${bad%%:*}': $out"
+done
 out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/coder/episodes.csv" 2>&1) &&
   fail "move_traces.py took episodes.csv for a trace"
 grep -qF "$scratch/coder/episodes.csv: not a move trace (no block_x" <<<"$out" ||
