@@ -9,9 +9,10 @@ than 1.5 cm above its resting height), the block-to-goal distance in the
 table plane then, the closest it came after, at the end, the median height
 of the block while lifted, whether it was still lifted at the end, and the
 lowest its centre went (resting: 0.02 m; lower means pushed into the table),
-where the block started and where the goal was. Then the failures by kind (never lifted, lifted and
-lost, lifted and held), and the successes by where the goal was across the
-tray (y) and along it (x), and by how far the block had to go. --plot draws
+where the block started and where the goal was. Then the failures by kind
+(never lifted, lifted and lost, lifted and held), and the successes by where
+the goal was across the tray (y) and along it (x), and by how far the block
+had to go. --plot draws
 each episode's goal and block start on the tray, successes and failures apart.
 """
 import csv

@@ -2,12 +2,12 @@
 # Smoke and resume test of coder_experiment on the simulator with a small
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after a checkpoint resumes without repeating its
-# demonstrations or pre-training, or logging an episode twice; bad --precision / --updates-per-step
-# values and malformed options are refused (both tools); coder_sim_view
-# replays a run's checkpoint and traces it step by step; coder_bench_replay
-# leaves a directory that is not its own alone; a finished run extends to more
-# episodes; the benchmarks name bad input
-# instead of aborting;
+# demonstrations or pre-training, or logging an episode twice; a finished run
+# extends to more episodes; bad --precision / --updates-per-step values and
+# malformed options are refused (both tools); coder_sim_view replays a run's
+# checkpoint and traces it step by step; scripts/move_traces.py sums up and
+# plots move traces; coder_bench_replay leaves a directory that is not its own
+# alone; the benchmarks name bad input instead of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
