@@ -5,8 +5,9 @@
 # demonstrations or pre-training, or logging an episode twice; a finished run
 # extends to more episodes; bad --precision / --updates-per-step values and
 # malformed options are refused (both tools); coder_sim_view replays a run's
-# checkpoint and traces it step by step; scripts/move_traces.py sums up and
-# plots move traces; coder_bench_replay leaves a directory that is not its own
+# checkpoint and traces it step by step; scripts/critic_check.py sets the
+# critic's values in a trace against the returns; scripts/move_traces.py sums
+# up and plots move traces; coder_bench_replay leaves a directory that is not its own
 # alone; the benchmarks name bad input instead of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
@@ -146,11 +147,31 @@ grep -q "^task reach seed 3 policy $scratch/coder/checkpoint.pt: .* after 50 ste
 [ -s "$scratch/view.png" ] || fail "sim_view: no contact sheet"
 # The trace: a header naming the block's position, the state after reset and
 # one row per step, each with as many fields as the header.
-head -n 1 "$scratch/trace.csv" | grep -q "^step,action_x,.*,tcp_z,aperture,goal_x,goal_y,goal_z,block_x,block_y,block_z,success$" ||
+head -n 1 "$scratch/trace.csv" | grep -q "^step,action_x,.*,tcp_z,aperture,goal_x,goal_y,goal_z,block_x,block_y,block_z,success,reward,q$" ||
   fail "sim_view trace header: $(head -n 1 "$scratch/trace.csv")"
 [ "$(wc -l < "$scratch/trace.csv")" = 52 ] || fail "sim_view trace: $(wc -l < "$scratch/trace.csv") lines, not a header and 51 rows"
 awk -F, 'NR == 1 { n = NF } NF != n || (NR > 1 && $1 != NR - 2) { exit 1 }' "$scratch/trace.csv" ||
   fail "sim_view trace: rows out of step or of the wrong width"
+# A checkpoint's trace gives every step a reward and a finite critic value;
+# the state after reset has neither.
+awk -F, 'NR == 2 && ($(NF-1) != "" || $NF != "") { exit 1 }
+         NR > 2 && ($(NF-1) !~ /^[01]$/ || $NF !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/) { exit 1 }' \
+  "$scratch/trace.csv" || fail "sim_view trace: reward or q missing or malformed"
+out=$(/usr/bin/python3 "$src/scripts/critic_check.py" "$scratch/trace.csv" 2>&1) &&
+  grep -q "^all: 1 episodes, mean q0 " <<<"$out" || fail "critic_check.py on a checkpoint's trace: $out"
+# critic_check.py's returns, on a hand-made 3-step episode with discount 0.5:
+# rewards 0, 1, 1 hold to the end, so G = 2 at the last step (1 + 0.5 * 1 /
+# 0.5), 2 before it (1 + 0.5 * 2) and 1 at the first (0 + 0.5 * 2); q is 3, 2, 2.
+{
+  echo "step,success,reward,q"
+  echo "0,0,,"
+  echo "1,0,0,3"
+  echo "2,1,1,2"
+  echo "3,1,1,2"
+} > "$scratch/hand.csv"
+out=$(/usr/bin/python3 "$src/scripts/critic_check.py" --discount 0.5 "$scratch/hand.csv" 2>&1) &&
+  grep -qx "successful: 1 episodes, mean q0 3.00, mean G0 1.00, mean q-G 0.67" <<<"$out" ||
+  fail "critic_check.py on the hand-made episode: $out"
 # scripts/move_traces.py sums up move traces: the scripted expert succeeds,
 # lifting the block, and the summary places it in one band of each kind.
 "$view" --task move --seed 5 --policy expert --out "$scratch/move5" --every 50 \
@@ -171,6 +192,17 @@ for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$(/usr/bin/python3 "$src/scripts/move_traces.py" ${bad%%:*} 2>&1) && fail "move_traces.py '${bad%%:*}' exited 0"
   grep -qF -- "${bad#*:}" <<<"$out" || fail "move_traces.py '${bad%%:*}': $out"
+done
+# A trace without critic values (no --checkpoint), a bad discount and no
+# traces at all are refused, naming what is wrong.
+for bad in "$scratch/move5.csv:empty or malformed q (was the trace written with --checkpoint?)" \
+           "$scratch/coder/episodes.csv:not a trace with rewards and critic values" \
+           "--discount 1 $scratch/hand.csv:--discount: 1.0 is outside [0, 1)" \
+           ":Usage: scripts/critic_check.py [--discount 0.99]"; do
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$(/usr/bin/python3 "$src/scripts/critic_check.py" ${bad%%:*} 2>&1) &&
+    fail "critic_check.py '${bad%%:*}' exited 0"
+  grep -qF -- "${bad#*:}" <<<"$out" || fail "critic_check.py '${bad%%:*}': $out"
 done
 out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/coder/episodes.csv" 2>&1) &&
   fail "move_traces.py took episodes.csv for a trace"
@@ -197,7 +229,7 @@ for bad in "--seed x:option --seed: 'x' is not a whole number" \
 done
 [ ! -e "$scratch/v3.png" ] || fail "sim_view ran an episode despite a bad option"
 "$view" --help | grep -q "^usage: coder_sim_view" || fail "sim_view --help: no usage"
-echo "ok: sim_view replays a checkpoint and refuses bad options"
+echo "ok: sim_view replays a checkpoint and refuses bad options; critic_check.py checks returns"
 
 # The replay benchmark empties its directory first: never one that holds
 # anything but replay logs.

@@ -7,7 +7,10 @@
 // policy file (as the learner publishes it) or a training checkpoint acts
 // deterministically, as in evaluation episodes. --trace also writes a CSV
 // with a row per step: the action, the TCP and finger aperture, the task's
-// goal, every free object's position, and the success detector.
+// goal, every free object's position, the success detector, the reward, and
+// (with --checkpoint) q: the critic's min(Q1, Q2) of the step's observation
+// and action, to set against the discounted return that followed
+// (scripts/critic_check.py).
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -60,11 +63,13 @@ class Trace {
       const std::string n = name != nullptr ? name : "body" + std::to_string(b);
       out_ << "," << n << "_x," << n << "_y," << n << "_z";
     }
-    out_ << ",success\n";
+    out_ << ",success,reward,q\n";
   }
 
-  // The state after `action` (none for the state after reset).
-  void row(const coder::sim::XarmSim& sim, const coder::core::Action* action, bool success) {
+  // The state after `action` (none for the state after reset) and the step's
+  // reward; q is left empty where there is no critic (a null `q`).
+  void row(const coder::sim::XarmSim& sim, const coder::core::Action* action, bool success,
+           float reward = 0.0F, const double* q = nullptr) {
     out_ << sim.stepsTaken();
     if (action != nullptr) {
       for (float value : action->toArray()) {
@@ -81,7 +86,15 @@ class Trace {
     for (int b : bodies_) {
       out_ << "," << d->xpos[3 * b] << "," << d->xpos[3 * b + 1] << "," << d->xpos[3 * b + 2];
     }
-    out_ << "," << (success ? 1 : 0) << "\n";
+    out_ << "," << (success ? 1 : 0) << ",";
+    if (action != nullptr) {
+      out_ << reward;
+    }
+    out_ << ",";
+    if (q != nullptr) {
+      out_ << *q;
+    }
+    out_ << "\n";
     if (!out_) {
       throw coder::Error("writing the trace file failed");
     }
@@ -185,10 +198,14 @@ int main(int argc, char** argv) {
     bool success = false;
     while (!result.done) {
       coder::core::Action a;
+      double q = 0.0;
       if (agent || trained_policy) {
         const std::array<float, 4> act =
             agent ? agent->act(sim->observation(), true) : trained_policy->act(sim->observation());
         a = coder::core::Action{act[0], act[1], act[2], act[3]};
+        if (agent && trace) {
+          q = agent->criticValue(sim->observation(), act);
+        }
       } else if (policy == "expert") {
         a = sim->expertAction();
       } else {
@@ -197,7 +214,7 @@ int main(int argc, char** argv) {
       result = sim->step(a);
       success = success || result.success;
       if (trace) {
-        trace->row(*sim, &a, result.success);
+        trace->row(*sim, &a, result.success, result.reward, agent ? &q : nullptr);
       }
       frames.push_back(sideBySide(sim->observation(), side, scale));
     }

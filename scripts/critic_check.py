@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Sets a trained critic's values against the returns that followed them.
+
+Usage: scripts/critic_check.py [--discount 0.99] <trace.csv> ...
+
+Each trace is one episode written by
+`coder_sim_view --checkpoint <run>/checkpoint.pt --trace F.csv`, whose rows
+carry the step's reward and q, the critic's min(Q1, Q2) of that step's
+observation and (deterministic) action. For every step t of an episode of T
+steps it takes the discounted return
+
+    G_t = sum_{k=t..T} discount^(k-t) r_k + discount^(T-t+1) r_T / (1 - discount)
+
+The second term continues the last step's reward forever: an episode ends
+by its time limit, not by the task, so the critic's targets bootstrap past
+the last step, and a task still complete at the end (reward 1) would stay
+so. Prints per episode the return, q and G at the first step and the mean of
+q - G over the steps, then the same averaged over successful and failed
+episodes. A critic that has learned the policy's values has q - G near 0
+(plus its entropy bonus, about alpha * entropy * discount / (1 - discount));
+one that overestimates has it large and positive, most of all where the
+episode failed and G is 0.
+"""
+import csv
+import sys
+
+USAGE = "Usage: scripts/critic_check.py [--discount 0.99] <trace.csv> ..."
+
+
+def fail(message):
+    sys.exit(f"critic_check.py: {message}")
+
+
+def episode(path, discount):
+    try:
+        rows = list(csv.DictReader(open(path)))
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    if not rows or "q" not in rows[0] or "reward" not in rows[0]:
+        fail(f"{path}: not a trace with rewards and critic values (no q or reward column; "
+             "written by coder_sim_view --checkpoint ... --trace)")
+    steps = rows[1:]  # rows[0] is the state after reset
+    if not steps:
+        fail(f"{path}: no steps")
+    try:
+        rewards = [float(r["reward"]) for r in steps]
+        qs = [float(r["q"]) for r in steps]
+    except ValueError:
+        fail(f"{path}: empty or malformed q (was the trace written with --checkpoint?)")
+    g = rewards[-1] / (1.0 - discount)  # the tail after the last step
+    returns = []
+    for r in reversed(rewards):
+        g = r + discount * g
+        returns.append(g)
+    returns.reverse()
+    bias = sum(q - g for q, g in zip(qs, returns)) / len(qs)
+    success = any(r["success"] == "1" for r in steps)
+    return {"path": path, "success": success, "return": sum(rewards), "q0": qs[0],
+            "g0": returns[0], "bias": bias}
+
+
+def mean(values):
+    return sum(values) / len(values)
+
+
+def main(argv):
+    discount = 0.99
+    paths = []
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--discount":
+            if i + 1 >= len(argv):
+                fail("--discount needs a value")
+            try:
+                discount = float(argv[i + 1])
+            except ValueError:
+                fail(f"--discount: '{argv[i + 1]}' is not a number")
+            if not 0.0 <= discount < 1.0:
+                fail(f"--discount: {discount} is outside [0, 1)")
+            i += 2
+        elif argv[i] in ("-h", "--help"):
+            print(USAGE)
+            return
+        else:
+            paths.append(argv[i])
+            i += 1
+    if not paths:
+        sys.exit(USAGE)
+    episodes = [episode(p, discount) for p in paths]
+    print(f"{'episode':40s} success return      q0      G0  mean(q-G)")
+    for e in episodes:
+        print(f"{e['path'][-40:]:40s} {int(e['success']):7d} {e['return']:6.0f} "
+              f"{e['q0']:7.2f} {e['g0']:7.2f} {e['bias']:10.2f}")
+    for label, group in (("successful", [e for e in episodes if e["success"]]),
+                         ("failed", [e for e in episodes if not e["success"]]),
+                         ("all", episodes)):
+        if group:
+            print(f"{label}: {len(group)} episodes, mean q0 {mean([e['q0'] for e in group]):.2f}, "
+                  f"mean G0 {mean([e['g0'] for e in group]):.2f}, "
+                  f"mean q-G {mean([e['bias'] for e in group]):.2f}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
