@@ -35,6 +35,8 @@ refused "option --precision: 'fp16' is not one of fp32, bf16, auto" --precision 
 refused "option --updates-per-step: 'many' is not a number" --updates-per-step many
 refused "option --updates-per-step: 5000 is outside [0, 1000]" --updates-per-step 5000
 refused "option --demo-fraction: 1.5 is outside [0, 1]" --demo-fraction 1.5
+refused "option --critic-lr: 'fast' is not a number" --critic-lr fast
+refused "option --critic-tau: 2 is outside" --critic-tau 2
 refused "option --demos: '2x' is not a whole number" --demos 2x
 refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
 refused "option --seed needs a value" --task reach --seed
@@ -53,7 +55,11 @@ done
 
 for method in coder rad bc; do
   dir=$scratch/$method
-  "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 --run-dir "$dir" > "$dir.log" 2>&1 ||
+  # The CoDER run also overrides the critic's learning rate and target rate.
+  critic=()
+  [ "$method" != coder ] || critic=(--critic-lr 0.0005 --critic-tau 0.02)
+  "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${critic[@]}" --run-dir "$dir" \
+    > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
   for f in episodes.csv evals.csv summary.yaml checkpoint.pt loop_state.txt; do
     [ -s "$dir/$f" ] || fail "$method: $f missing"
@@ -66,6 +72,11 @@ done
 [ "$(grep -c '^demo,' "$scratch/coder/episodes.csv")" = 2 ] || fail "coder: expected 2 demo episodes"
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
 [ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
+grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
+  grep -q "^critic_tau: 0.02$" "$scratch/coder/summary.yaml" &&
+  grep -q "^critic_lr: 0.001$" "$scratch/rad/summary.yaml" &&
+  grep -q "^critic_tau: 0.01$" "$scratch/rad/summary.yaml" ||
+  fail "summary.yaml does not give the critic rates in effect"
 # The summary gives the demo share only where SAC samples demos.
 for m in coder:0.5 rad:0 bc:0; do
   grep -q "^demo_fraction: ${m#*:}$" "$scratch/${m%%:*}/summary.yaml" ||
