@@ -181,7 +181,8 @@ out=$(/usr/bin/python3 "$src/scripts/critic_check.py" "$scratch/trace.csv" 2>&1)
   echo "3,1,1,2"
 } > "$scratch/hand.csv"
 out=$(/usr/bin/python3 "$src/scripts/critic_check.py" --discount 0.5 "$scratch/hand.csv" 2>&1) &&
-  grep -qx "successful: 1 episodes, mean q0 3.00, mean G0 1.00, mean q-G 0.67" <<<"$out" ||
+  grep -qx "successful: 1 episodes, mean q0 3.00, mean G0 1.00, mean q-G 0.67" <<<"$out" &&
+  grep -qx "q above the largest return 1/(1-discount) = 2.00: 1 of 3 steps, max q 3.00" <<<"$out" ||
   fail "critic_check.py on the hand-made episode: $out"
 # scripts/move_traces.py sums up move traces: the scripted expert succeeds,
 # lifting the block, and the summary places it in one band of each kind.
@@ -206,10 +207,16 @@ for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--
 done
 # A trace without critic values (no --checkpoint), a bad discount and no
 # traces at all are refused, naming what is wrong.
+out=$(/usr/bin/python3 "$src/scripts/critic_check.py" --plot "$scratch/q.png" --title "hand-made" \
+  "$scratch/hand.csv" 2>&1) &&
+  grep -qx "plot: $scratch/q.png" <<<"$out" && [ -s "$scratch/q.png" ] ||
+  fail "critic_check.py --plot: $out"
 for bad in "$scratch/move5.csv:empty or malformed q (was the trace written with --checkpoint?)" \
+           "--plot:--plot needs a file name" \
+           "--title x $scratch/hand.csv:--title needs --plot" \
            "$scratch/coder/episodes.csv:not a trace with rewards and critic values" \
            "--discount 1 $scratch/hand.csv:--discount: 1.0 is outside [0, 1)" \
-           ":Usage: scripts/critic_check.py [--discount 0.99]"; do
+           ":Usage: scripts/critic_check.py [--discount 0.99] [--plot q.png [--title T]]"; do
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$(/usr/bin/python3 "$src/scripts/critic_check.py" ${bad%%:*} 2>&1) &&
     fail "critic_check.py '${bad%%:*}' exited 0"
