@@ -205,12 +205,12 @@ for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--
   out=$(/usr/bin/python3 "$src/scripts/move_traces.py" ${bad%%:*} 2>&1) && fail "move_traces.py '${bad%%:*}' exited 0"
   grep -qF -- "${bad#*:}" <<<"$out" || fail "move_traces.py '${bad%%:*}': $out"
 done
-# A trace without critic values (no --checkpoint), a bad discount and no
-# traces at all are refused, naming what is wrong.
 out=$(/usr/bin/python3 "$src/scripts/critic_check.py" --plot "$scratch/q.png" --title "hand-made" \
   "$scratch/hand.csv" 2>&1) &&
   grep -qx "plot: $scratch/q.png" <<<"$out" && [ -s "$scratch/q.png" ] ||
   fail "critic_check.py --plot: $out"
+# A trace without critic values (no --checkpoint), a bad discount and no
+# traces at all are refused, naming what is wrong.
 for bad in "$scratch/move5.csv:empty or malformed q (was the trace written with --checkpoint?)" \
            "--plot:--plot needs a file name" \
            "--title x $scratch/hand.csv:--title needs --plot" \
