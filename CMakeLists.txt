@@ -52,6 +52,7 @@ add_library(coder_core
   src/core/atomic_file.cpp
   src/core/coder_config.cpp
   src/core/command_line.cpp
+  src/core/critic_watch.cpp
   src/core/csv_log.cpp
   src/core/env.cpp
   src/core/episode_runner.cpp
@@ -208,7 +209,8 @@ if(CATKIN_ENABLE_TESTING)
 
   coder_gtest(test_core test/core/test_action.cpp test/core/test_command_line.cpp
     test/core/test_yaml_reader.cpp
-    test/core/test_coder_config.cpp test/core/test_training_loop.cpp test/core/test_csv_log.cpp)
+    test/core/test_coder_config.cpp test/core/test_training_loop.cpp test/core/test_csv_log.cpp
+    test/core/test_critic_watch.cpp)
   target_link_libraries(test_core coder_core)
 
   coder_gtest(test_learning test/learning/test_torch_runtime.cpp

@@ -48,6 +48,9 @@ sac:
   updates_per_step: 4      # update-to-data ratio: pickup learned with 4, not with 1 (docs/RESULTS.md);
                            # the paper used 10 on its robot
   warmup_steps: 0          # [env steps] of random actions; demos give the signal
+  critic_loss_alarm: 10.0  # warn when the critic loss averages above this over the window: a
+                           # diverging critic (healthy runs stay below 5; docs/RESULTS.md); 0 = never
+  critic_loss_window: 1000 # [updates]
 
 pretrain:
   enabled: true

@@ -16,7 +16,7 @@ if [ ! -f "$run/summary.yaml" ]; then
 fi
 dest=$root/docs/results/runs/$name
 mkdir -p "$dest"
-for f in command.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml; do
+for f in command.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml warnings.log; do
   if [ -f "$run/$f" ]; then
     cp "$run/$f" "$dest/"
   fi

@@ -83,6 +83,25 @@ for m in coder:0.5 rad:0 bc:0; do
     fail "${m%%:*}: summary.yaml does not say demo_fraction: ${m#*:}"
 done
 
+# The critic watch: the smoke runs never fill the shipped 1,000-update window,
+# so none warned; with a 10-update window and a limit no loss stays under, the
+# run warns once, on stdout and in warnings.log, and still finishes.
+for m in coder rad bc; do
+  [ ! -e "$scratch/$m/warnings.log" ] || fail "$m: warned: $(cat "$scratch/$m/warnings.log")"
+done
+dir=$scratch/watch
+sed 's/^sac:$/sac:\n  critic_loss_alarm: 1.0e-9\n  critic_loss_window: 10/' \
+  "$src/test/data/smoke_coder.yaml" > "$scratch/watch.yaml"
+grep -q "critic_loss_window: 10" "$scratch/watch.yaml" || fail "watch: config not rewritten"
+"$exe" "${common[@]}" --config "$scratch/watch.yaml" --method coder --episodes 1 --run-dir "$dir" \
+  > "$dir.log" 2>&1 || { cat "$dir.log"; fail "watched run exited non-zero"; }
+[ "$(grep -c "warning: critic loss has averaged .* over the last 10 updates" "$dir.log")" = 1 ] ||
+  fail "watch: expected one warning on stdout: $(cat "$dir.log")"
+[ "$(grep -c "above sac.critic_loss_alarm 1e-09" "$dir/warnings.log")" = 1 ] ||
+  fail "watch: expected one warning in warnings.log"
+grep -q "^training_episodes: 1$" "$dir/summary.yaml" || fail "watch: run did not finish"
+echo "ok: critic watch"
+
 # Resume: kill after an online episode the last checkpoint does not cover
 # (checkpoints after episodes 2, 4, 6), then run again: the run goes on from
 # the checkpoint and its logs lose the rows written after it, so no episode is
@@ -337,4 +356,4 @@ out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "
 [ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
   fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
-echo "10 passed, 0 failed"
+echo "11 passed, 0 failed"

@@ -87,6 +87,8 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("target_update_every", &c.sac.target_update_every, 1, 1000);
   sac.read("updates_per_step", &c.sac.updates_per_step, 0.0, SacConfig::kMaxUpdatesPerStep);
   sac.read("warmup_steps", &c.sac.warmup_steps, 0, 100000000);
+  sac.read("critic_loss_alarm", &c.sac.critic_loss_alarm, 0.0, 1e12);
+  sac.read("critic_loss_window", &c.sac.critic_loss_window, 1, 100000000);
 
   const YamlReader pre = reader.section("pretrain");
   pre.read("enabled", &c.pretrain.enabled);

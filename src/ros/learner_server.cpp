@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "coder/core/atomic_file.h"
+#include "coder/core/critic_watch.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
 #include "coder/learning/torch_runtime.h"
@@ -201,6 +202,7 @@ void LearnerServer::run() {
   prefetcher_ = std::thread([this] { prefetchLoop(); });
   const std::uint64_t demo_steps = store_.demoTransitions();
   core::Metrics latest;
+  core::CriticWatch critic_watch(config_.sac.critic_loss_window, config_.sac.critic_loss_alarm);
   ros::WallTime last_report = ros::WallTime::now();
   std::int64_t updates_at_report = agent_->updates();
   while (ros::ok()) {
@@ -220,6 +222,10 @@ void LearnerServer::run() {
         latest[kv.first] = kv.second;
       }
       const std::int64_t n = agent_->updates();
+      const std::string warning = critic_watch.add(n, metric(latest, "critic_loss"));
+      if (!warning.empty()) {
+        ROS_WARN_STREAM("learner: " << warning);
+      }
       if (n % publish_every_ == 0) {
         publishPolicy();
       }

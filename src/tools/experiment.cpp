@@ -33,6 +33,7 @@
 #include "coder/core/atomic_file.h"
 #include "coder/core/coder_config.h"
 #include "coder/core/command_line.h"
+#include "coder/core/critic_watch.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
 #include "coder/core/training_loop.h"
@@ -236,10 +237,12 @@ double metric(const Metrics& m, const char* key) {
 
 class RunObserver : public coder::core::LoopObserver {
  public:
-  RunObserver(const Args& args, coder::learning::SacAgent* agent, LoopState* state)
+  RunObserver(const Args& args, const coder::core::SacConfig& sac, coder::learning::SacAgent* agent,
+              LoopState* state)
       : args_(args),
         agent_(agent),
         state_(state),
+        critic_watch_(sac.critic_loss_window, sac.critic_loss_alarm),
         start_(std::chrono::steady_clock::now()),
         base_elapsed_(state->wall_time) {
     logs_.reserve(kLogCount);
@@ -306,6 +309,14 @@ class RunObserver : public coder::core::LoopObserver {
   }
 
   void onUpdate(std::int64_t updates, const Metrics& m) override {
+    const std::string warning = critic_watch_.add(updates, metric(m, "critic_loss"));
+    if (!warning.empty()) {
+      std::printf("[%7.0f s] warning: %s\n", elapsed(), warning.c_str());
+      std::fflush(stdout);
+      // Kept beside the CSVs, across resumes, for whoever reads the run later.
+      std::ofstream(args_.run_dir + "/warnings.log", std::ios::app)
+          << "[" << elapsed() << " s] " << warning << "\n";
+    }
     if (updates % 50 == 0) {
       logs_[kTrainLog].row() << updates << "," << metric(m, "critic_loss") << ","
                              << metric(m, "actor_loss") << "," << metric(m, "alpha") << ","
@@ -337,6 +348,7 @@ class RunObserver : public coder::core::LoopObserver {
   const Args& args_;
   coder::learning::SacAgent* agent_;
   LoopState* state_;
+  coder::core::CriticWatch critic_watch_;
   std::vector<coder::core::CsvLog> logs_;  // indexed by LogId, opened from kLogs
   std::chrono::steady_clock::time_point start_;
   double base_elapsed_;
@@ -442,7 +454,7 @@ int main(int argc, char** argv) {
         options.pretrain ? 1 : 0, args.augment ? 1 : 0, static_cast<unsigned long long>(args.seed),
         coder::learning::TorchRuntime::describe().c_str(),
         coder::learning::TorchRuntime::threads());
-    RunObserver observer(args, &agent, &state);
+    RunObserver observer(args, config.sac, &agent, &state);
     coder::core::TrainingLoop loop(&env, &agent, &buffer, config, options, &observer);
     const bool was_finished = state.finished;
     loop.run(&state);

@@ -41,6 +41,8 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_EQ(c.actor.hidden_dim, d.actor.hidden_dim);
   EXPECT_DOUBLE_EQ(c.sac.init_temperature, d.sac.init_temperature);
   EXPECT_EQ(c.bc.epochs, d.bc.epochs);
+  EXPECT_DOUBLE_EQ(c.sac.critic_loss_alarm, d.sac.critic_loss_alarm);
+  EXPECT_EQ(c.sac.critic_loss_window, d.sac.critic_loss_window);
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {
@@ -51,6 +53,10 @@ TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {
 TEST(CoderConfig, RejectsOutOfRangeValues) {
   EXPECT_NE(errorOf("sac:\n  discount: 1.5\n").find("key 'sac.discount'"), std::string::npos);
   EXPECT_NE(errorOf("replay:\n  capacity: 0\n").find("key 'replay.capacity'"), std::string::npos);
+  EXPECT_NE(errorOf("sac:\n  critic_loss_alarm: -1\n").find("key 'sac.critic_loss_alarm'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("sac:\n  critic_loss_window: 0\n").find("key 'sac.critic_loss_window'"),
+            std::string::npos);
   EXPECT_NE(errorOf("device: gpu\n").find("not one of: cpu, cuda"), std::string::npos);
   EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16, auto"), std::string::npos);
 }

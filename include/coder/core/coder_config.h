@@ -48,6 +48,10 @@ struct SacConfig {
   int target_update_every = 2;    ///< [updates]
   double updates_per_step = 1.0;  ///< update-to-data ratio, [0, kMaxUpdatesPerStep]
   int warmup_steps = 0;           ///< [env steps] of uniform random actions before acting
+  /// Warn when the critic loss averages above this over critic_loss_window
+  /// updates (a diverging critic; see CriticWatch); 0 = never.
+  double critic_loss_alarm = 10.0;
+  int critic_loss_window = 1000;  ///< [updates]
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;
