@@ -1,5 +1,6 @@
 #include "coder/core/critic_watch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -21,28 +22,25 @@ CriticWatch::CriticWatch(int window, double loss_limit) : loss_limit_(loss_limit
 }
 
 double CriticWatch::windowMean() const {
-  return filled_ == 0 ? 0.0 : sum_ / static_cast<double>(filled_);
+  if (filled_ == 0) {
+    return 0.0;
+  }
+  // Summed afresh (a window of doubles is nothing beside an update), so no
+  // running sum can drift.
+  double sum = 0.0;
+  for (std::size_t i = 0; i < filled_; ++i) {
+    sum += losses_[i];
+  }
+  return sum / static_cast<double>(filled_);
 }
 
 std::string CriticWatch::add(std::int64_t updates, double critic_loss) {
   if (!std::isfinite(critic_loss)) {
     return "";
   }
-  if (filled_ == losses_.size()) {
-    sum_ -= losses_[next_];
-  } else {
-    ++filled_;
-  }
   losses_[next_] = critic_loss;
-  sum_ += critic_loss;
   next_ = (next_ + 1) % losses_.size();
-  // Recomputed once per pass so that rounding in the running sum cannot build up.
-  if (next_ == 0) {
-    sum_ = 0.0;
-    for (const double l : losses_) {
-      sum_ += l;
-    }
-  }
+  filled_ = std::min(filled_ + 1, losses_.size());
 
   // Only a full window counts: the first updates after the demos are noisy.
   if (loss_limit_ == 0.0 || filled_ < losses_.size()) {

@@ -311,11 +311,12 @@ class RunObserver : public coder::core::LoopObserver {
   void onUpdate(std::int64_t updates, const Metrics& m) override {
     const std::string warning = critic_watch_.add(updates, metric(m, "critic_loss"));
     if (!warning.empty()) {
-      std::printf("[%7.0f s] warning: %s\n", elapsed(), warning.c_str());
+      char line[600];
+      std::snprintf(line, sizeof(line), "[%7.0f s] warning: %s\n", elapsed(), warning.c_str());
+      std::fputs(line, stdout);
       std::fflush(stdout);
       // Kept beside the CSVs, across resumes, for whoever reads the run later.
-      std::ofstream(args_.run_dir + "/warnings.log", std::ios::app)
-          << "[" << elapsed() << " s] " << warning << "\n";
+      std::ofstream(args_.run_dir + "/warnings.log", std::ios::app) << line;
     }
     if (updates % 50 == 0) {
       logs_[kTrainLog].row() << updates << "," << metric(m, "critic_loss") << ","

@@ -34,10 +34,9 @@ class CriticWatch {
   double windowMean() const;
 
  private:
-  std::vector<double> losses_;  // ring buffer of the window
+  std::vector<double> losses_;  // ring buffer of the window; [0, filled_) hold losses
   std::size_t next_ = 0;
   std::size_t filled_ = 0;
-  double sum_ = 0.0;
   double loss_limit_;
   bool alarmed_ = false;
   std::int64_t first_alarm_update_ = -1;
