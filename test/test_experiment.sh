@@ -7,7 +7,8 @@
 # malformed options are refused (both tools); coder_sim_view replays a run's
 # checkpoint and traces it step by step; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
-# up and plots move traces; coder_bench_replay leaves a directory that is not its own
+# up and plots move traces; scripts/trace_final_eval.sh replays a run's final
+# evaluation and checks it against the run's log; coder_bench_replay leaves a directory that is not its own
 # alone; the benchmarks name bad input instead of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
@@ -189,6 +190,41 @@ awk -F, 'NR == 2 && ($(NF-1) != "" || $NF != "") { exit 1 }
   "$scratch/trace.csv" || fail "sim_view trace: reward or q missing or malformed"
 out=$(/usr/bin/python3 "$src/scripts/critic_check.py" "$scratch/trace.csv" 2>&1) &&
   grep -q "^all: 1 episodes, mean q0 " <<<"$out" || fail "critic_check.py on a checkpoint's trace: $out"
+# scripts/trace_final_eval.sh replays a run's final evaluation scene by scene
+# and checks every return against the run's episodes.csv; a log that
+# disagrees (here a return no 50-step episode can have) fails it, and a run
+# directory without a checkpoint or a scene count beyond the run's is refused.
+tracer=$src/scripts/trace_final_eval.sh
+smoke=(--config "$src/test/data/smoke_coder.yaml")
+out=$(CODER_SIM_VIEW=$view "$tracer" "$scratch/coder" "$scratch/final" "${smoke[@]}" 2>&1) ||
+  fail "trace_final_eval.sh: $out"
+seed=$(sed -n 's/^seed: //p' "$scratch/coder/summary.yaml")
+wins=$(sed -n 's/^final_successes: //p' "$scratch/coder/summary.yaml")
+grep -qx "reach seed $seed: $wins of 2 scenes succeeded; traces in $scratch/final" <<<"$out" &&
+  [ "$(grep -c '^scene [01]: success [01], return [0-9]*$' <<<"$out")" = 2 ] &&
+  [ -s "$scratch/final/t00.csv" ] && [ -s "$scratch/final/t01.csv" ] || fail "trace_final_eval.sh: $out"
+cp -r "$scratch/coder" "$scratch/tampered"
+awk -F, -v OFS=, '{ line[NR] = $0; if ($1 == "eval") last = NR }
+  END { for (i = 1; i <= NR; ++i) { if (i == last) { split(line[i], f, ","); f[4] = 51; s = f[1];
+        for (k = 2; k <= length(f); ++k) s = s "," f[k]; print s } else print line[i] } }' \
+  "$scratch/coder/episodes.csv" > "$scratch/tampered/episodes.csv"
+status=0
+out=$(CODER_SIM_VIEW=$view "$tracer" "$scratch/tampered" "$scratch/final_t" "${smoke[@]}" 2>&1) || status=$?
+[ "$status" -eq 1 ] && grep -q "^scene 1: .*, but the run logged 51$" <<<"$out" &&
+  grep -qF "1 of 2 returns differ from the run's" <<<"$out" ||
+  fail "trace_final_eval.sh on a log that disagrees: status $status: $out"
+mkdir -p "$scratch/published" && cp "$scratch/coder/summary.yaml" "$scratch/coder/episodes.csv" "$scratch/published"
+for bad in "$scratch/published $scratch/x:no $scratch/published/checkpoint.pt" \
+           "$scratch/coder $scratch/x --episodes 3:--episodes 3: the run's final evaluation has only 2 scenes" \
+           "$scratch/coder $scratch/x --episodes two:--episodes 'two' is not a whole number" \
+           "$scratch/coder $scratch/x --bogus 1:unknown option '--bogus'" \
+           "$scratch/coder:expected a run directory and an output directory"; do
+  status=0
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$(CODER_SIM_VIEW=$view "$tracer" ${bad%%:*} 2>&1) || status=$?
+  [ "$status" -eq 2 ] && grep -qF -- "${bad#*:}" <<<"$out" || fail "trace_final_eval.sh ${bad%%:*}: status $status: $out"
+done
+echo "ok: trace_final_eval.sh replays a run's final evaluation and checks it against the log"
 # critic_check.py's returns, on a hand-made 3-step episode with discount 0.5:
 # rewards 0, 1, 1 hold to the end, so G = 2 at the last step (1 + 0.5 * 1 /
 # 0.5), 2 before it (1 + 0.5 * 2) and 1 at the first (0 + 0.5 * 2); q is 3, 2, 2.
@@ -356,4 +392,4 @@ out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "
 [ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
   fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
-echo "11 passed, 0 failed"
+echo "12 passed, 0 failed"
