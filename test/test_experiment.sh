@@ -8,8 +8,9 @@
 # checkpoint and traces it step by step; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
 # up and plots move traces; scripts/trace_final_eval.sh replays a run's final
-# evaluation and checks it against the run's log; coder_bench_replay leaves a directory that is not its own
-# alone; the benchmarks name bad input instead of aborting;
+# evaluation and checks it against the run's log; coder_bench_replay leaves a
+# directory that is not its own alone; the benchmarks name bad input instead
+# of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
@@ -204,10 +205,10 @@ grep -qx "reach seed $seed: $wins of 2 scenes succeeded; traces in $scratch/fina
   [ "$(grep -c '^scene [01]: success [01], return [0-9]*$' <<<"$out")" = 2 ] &&
   [ -s "$scratch/final/t00.csv" ] && [ -s "$scratch/final/t01.csv" ] || fail "trace_final_eval.sh: $out"
 cp -r "$scratch/coder" "$scratch/tampered"
-awk -F, -v OFS=, '{ line[NR] = $0; if ($1 == "eval") last = NR }
-  END { for (i = 1; i <= NR; ++i) { if (i == last) { split(line[i], f, ","); f[4] = 51; s = f[1];
-        for (k = 2; k <= length(f); ++k) s = s "," f[k]; print s } else print line[i] } }' \
-  "$scratch/coder/episodes.csv" > "$scratch/tampered/episodes.csv"
+# Two passes: the first finds the last eval row (the final evaluation's last
+# scene), the second rewrites its return.
+awk -F, -v OFS=, 'NR == FNR { if ($1 == "eval") last = FNR; next } FNR == last { $4 = 51 } 1' \
+  "$scratch/coder/episodes.csv" "$scratch/coder/episodes.csv" > "$scratch/tampered/episodes.csv"
 status=0
 out=$(CODER_SIM_VIEW=$view "$tracer" "$scratch/tampered" "$scratch/final_t" "${smoke[@]}" 2>&1) || status=$?
 [ "$status" -eq 1 ] && grep -q "^scene 1: .*, but the run logged 51$" <<<"$out" &&
