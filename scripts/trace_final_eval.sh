@@ -77,16 +77,12 @@ mapfile -t logged < <(awk -F, -v u="$updates" '$1 == "eval" && $8 == u { print $
 [ "${#logged[@]}" -eq "$final" ] ||
   die "$run/episodes.csv has ${#logged[@]} evaluation rows at update $updates, not the $final of the final evaluation"
 
-# Scene seeds as the training loop draws them (src/core/training_loop.cpp:
-# kFinalSeeds + seed * kSeedStride + scene); a change there shows here as
-# returns that do not match.
-base=$((400000 + seed * 1000003))
 mkdir -p "$out/frames" || die "cannot create $out"
 mismatches=0
 successes=0
 for ((e = 0; e < count; e++)); do
   name=$(printf 't%02d' "$e")
-  if ! "$view" --task "$task" --seed $((base + e)) --checkpoint "$run/checkpoint.pt" "${config[@]}" \
+  if ! "$view" --task "$task" --run-seed "$seed" --final-scene "$e" --checkpoint "$run/checkpoint.pt" "${config[@]}" \
     --out "$out/frames/$name" --every 50 --trace "$out/$name.csv" > "$out/frames/$name.log" 2>&1; then
     echo "trace_final_eval.sh: coder_sim_view failed on scene $e (see $out/frames/$name.log)" >&2
     exit 1

@@ -294,7 +294,11 @@ out=$("$view" --task reach --policy "$scratch/no_such_policy.pt" --out "$scratch
 for bad in "--seed x:option --seed: 'x' is not a whole number" \
            "--scale:option --scale needs a value" \
            "--every 0:option --every: 0 is outside [1, 1000]" \
-           "--help-me:unknown option --help-me"; do
+           "--help-me:unknown option --help-me" \
+           "--final-scene 0:--run-seed and --final-scene go together and replace --seed" \
+           "--run-seed 2:--run-seed and --final-scene go together and replace --seed" \
+           "--seed 1 --run-seed 2 --final-scene 0:--run-seed and --final-scene go together" \
+           "--run-seed 2 --final-scene -1:option --final-scene: -1 is outside [0, 100000]"; do
   status=0
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$("$view" --out "$scratch/v3" ${bad%%:*} 2>&1) || status=$?

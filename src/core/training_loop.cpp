@@ -141,8 +141,8 @@ void TrainingLoop::run(LoopState* state) {
     trainOnline(state);
   }
   if (options_.final_eval_episodes > 0) {
-    evaluate(options_.final_eval_episodes, kFinalSeeds + options_.seed * kSeedStride,
-             state->episode, true);
+    evaluate(options_.final_eval_episodes, finalEvaluationSeed(options_.seed, 0), state->episode,
+             true);
   }
   state->finished = true;
   observer_->onCheckpoint(*state);
@@ -267,6 +267,13 @@ int TrainingLoop::evaluate(int episodes, std::uint64_t seed_base, int after_epis
   }
   observer_->onEvaluation(after_episode, successes, episodes, final);
   return successes;
+}
+
+std::uint64_t finalEvaluationSeed(std::uint64_t run_seed, int scene) {
+  if (scene < 0) {
+    throw InvalidInput("final evaluation scene " + std::to_string(scene) + " is negative");
+  }
+  return kFinalSeeds + run_seed * kSeedStride + static_cast<std::uint64_t>(scene);
 }
 
 }  // namespace core

@@ -1,5 +1,6 @@
 // coder_sim_view: runs one simulated episode and saves what the agent sees.
-// Usage: coder_sim_view --task pickup [--seed 0] [--policy expert|random|<policy.pt>]
+// Usage: coder_sim_view --task pickup [--seed 0 | --run-seed S --final-scene E]
+//                       [--policy expert|random|<policy.pt>]
 //                       [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]
 //                       [--out docs/sim_pickup] [--every 5] [--scale 3] [--trace F.csv]
 // Writes <out>.png (a contact sheet: both cameras side by side, every Nth
@@ -10,7 +11,9 @@
 // goal, every free object's position, the success detector, the reward, and
 // (with --checkpoint) q: the critic's min(Q1, Q2) of the step's observation
 // and action, to set against the discounted return that followed
-// (scripts/critic_check.py).
+// (scripts/critic_check.py). --run-seed S --final-scene E starts from scene E
+// (0-based) of the final evaluation of a run trained with --seed S, the
+// episode that run's final success rate counted (scripts/trace_final_eval.sh).
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -29,6 +32,7 @@
 #include "coder/core/coder_config.h"
 #include "coder/core/command_line.h"
 #include "coder/core/error.h"
+#include "coder/core/training_loop.h"
 #include "coder/learning/policy.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
@@ -37,7 +41,8 @@
 namespace {
 
 const char* const kUsage =
-    "usage: coder_sim_view --task T [--seed S] [--policy expert|random|<policy.pt>]\n"
+    "usage: coder_sim_view --task T [--seed S | --run-seed S --final-scene E]\n"
+    "                      [--policy expert|random|<policy.pt>]\n"
     "                      [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]\n"
     "                      [--out sim_view] [--every 5] [--scale 3] [--root <package dir>]\n"
     "                      [--trace <file.csv>]\n";
@@ -135,6 +140,9 @@ int main(int argc, char** argv) {
   std::string trace_path;
   std::string config_path = std::string(CODER_SOURCE_DIR) + "/config/coder.yaml";
   std::uint64_t seed = 0;
+  bool seed_given = false;
+  long long run_seed = -1;
+  long long final_scene = -1;
   int every = 5;
   int scale = 3;
   const auto status = coder::core::readCommandLine(
@@ -144,6 +152,11 @@ int main(int argc, char** argv) {
           task = cl.value();
         } else if (key == "--seed") {
           seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
+          seed_given = true;
+        } else if (key == "--run-seed") {
+          run_seed = cl.integerIn(0, 4294967295LL);
+        } else if (key == "--final-scene") {
+          final_scene = cl.integerIn(0, 100000);
         } else if (key == "--policy") {
           policy = cl.value();
         } else if (key == "--out") {
@@ -166,6 +179,16 @@ int main(int argc, char** argv) {
       });
   if (status) {
     return *status;
+  }
+  if ((run_seed >= 0) != (final_scene >= 0) || (final_scene >= 0 && seed_given)) {
+    std::fprintf(stderr,
+                 "coder_sim_view: --run-seed and --final-scene go together and replace --seed\n%s",
+                 kUsage);
+    return 2;
+  }
+  if (final_scene >= 0) {
+    seed = coder::core::finalEvaluationSeed(static_cast<std::uint64_t>(run_seed),
+                                            static_cast<int>(final_scene));
   }
   try {
     // A trained actor: an exported policy file or a checkpoint's agent.

@@ -354,6 +354,27 @@ TEST(TrainingLoop, ActingOnlyLoopCollectsDemosAndNeverLearns) {
   EXPECT_EQ(agent.updates(), 0);
 }
 
+TEST(TrainingLoop, FinalEvaluationRunsOnTheSeedsFinalEvaluationSeedGives) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopOptions o = options("rad");
+  o.seed = 7;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
+  LoopState state;
+  loop.run(&state);
+  ASSERT_GE(env.seeds.size(), 5U);
+  const std::vector<std::uint64_t> last(env.seeds.end() - 5, env.seeds.end());
+  std::vector<std::uint64_t> expected;
+  for (int e = 0; e < 5; ++e) {
+    expected.push_back(finalEvaluationSeed(7, e));
+  }
+  EXPECT_EQ(last, expected);
+  EXPECT_NE(finalEvaluationSeed(8, 0), expected[0]);
+  EXPECT_THROW(finalEvaluationSeed(7, -1), InvalidInput);
+}
+
 TEST(TrainingLoop, EvaluationSeedsAreFixedAndDistinctFromTraining) {
   FakeEnv env;
   FakeAgent agent;

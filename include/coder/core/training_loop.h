@@ -110,5 +110,11 @@ class TrainingLoop {
   std::mt19937_64 rng_;
 };
 
+/// The simulator seed of scene `scene` (0-based) of the final evaluation of a
+/// run trained with LoopOptions::seed `run_seed`: coder_sim_view replays the
+/// exact episodes a run's final success rate counted with it.
+/// @throws InvalidInput for a negative scene.
+std::uint64_t finalEvaluationSeed(std::uint64_t run_seed, int scene);
+
 }  // namespace core
 }  // namespace coder
