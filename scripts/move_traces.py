@@ -12,8 +12,11 @@ lowest its centre went (resting: 0.02 m; lower means pushed into the table),
 where the block started and where the goal was. Then the failures by kind
 (never lifted, lifted and lost, lifted and held), and the successes by where
 the goal was across the tray (y) and along it (x), and by how far the block
-had to go. --plot draws
-each episode's goal and block start on the tray, successes and failures apart.
+had to go. For traces made with --checkpoint (a q column with values), each
+episode's mean q over its steps and the mean of those by outcome (succeeded,
+lifted and failed, never lifted), which tells whether the critic ranks the
+outcomes. --plot draws each episode's goal and block start on the tray,
+successes and failures apart.
 """
 import csv
 import math
@@ -37,6 +40,7 @@ def episode(path):
     success = [int(r["step"]) for r in rows if r["success"] == "1"]
     seed = re.findall(r"\d+", path.rsplit("/", 1)[-1])
     start = lifted[0] if lifted else 0
+    qs = [float(r["q"]) for r in rows if r.get("q")]
     return {
         "seed": seed[-1] if seed else path,
         "success": bool(success),
@@ -54,6 +58,7 @@ def episode(path):
         "goal_x": v(rows[0], "goal_x"),
         "goal_y": v(rows[0], "goal_y"),
         "start_dist": dist[0],
+        "mean_q": statistics.mean(qs) if qs else None,
     }
 
 
@@ -141,6 +146,12 @@ def main(args):
           f"({sum(not e['success'] for e in sunk)} of them failures)")
     for key in BANDS:
         print(f"successes by {key}: {bands(eps, key)}")
+    if all(e["mean_q"] is not None for e in eps):
+        groups = (("succeeded", [e for e in eps if e["success"]]), ("lifted and failed", lost + held),
+                  ("never lifted", never))
+        print("mean q by outcome: " + "; ".join(
+            f"{name} {len(g)} episodes" + (f", {statistics.mean(e['mean_q'] for e in g):.1f}" if g else "")
+            for name, g in groups))
     if plot_path:
         plot(eps, plot_path)
         print(f"plot: {plot_path}")

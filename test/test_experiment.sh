@@ -253,6 +253,13 @@ for key in goal_y goal_x start_dist; do
   [ "$(grep "^successes by $key: " <<<"$out" | grep -o ' 1/1' | wc -l)" = 1 ] ||
     fail "move_traces.py: the expert's episode is not in one $key band: $out"
 done
+# The expert's trace has no critic values, so no mean q by outcome; the same
+# trace with q = the step number (1-50 after the reset row) has mean q 25.5.
+! grep -q "^mean q by outcome" <<<"$out" || fail "move_traces.py: mean q without q values: $out"
+awk -F, -v OFS=, 'NR > 2 { $NF = $1 } 1' "$scratch/move5.csv" > "$scratch/move5q.csv"
+out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/move5q.csv" 2>&1) &&
+  grep -qx "mean q by outcome: succeeded 1 episodes, 25.5; lifted and failed 0 episodes; never lifted 0 episodes" <<<"$out" ||
+  fail "move_traces.py on a trace with q: $out"
 out=$(/usr/bin/python3 "$src/scripts/move_traces.py" --plot "$scratch/goals.png" "$scratch/move5.csv" 2>&1) &&
   grep -qx "plot: $scratch/goals.png" <<<"$out" && [ -s "$scratch/goals.png" ] ||
   fail "move_traces.py --plot: $out"
