@@ -82,8 +82,9 @@ mismatches=0
 successes=0
 for ((e = 0; e < count; e++)); do
   name=$(printf 't%02d' "$e")
-  if ! "$view" --task "$task" --run-seed "$seed" --final-scene "$e" --checkpoint "$run/checkpoint.pt" "${config[@]}" \
-    --out "$out/frames/$name" --every 50 --trace "$out/$name.csv" > "$out/frames/$name.log" 2>&1; then
+  if ! "$view" --task "$task" --run-seed "$seed" --final-scene "$e" \
+    --checkpoint "$run/checkpoint.pt" "${config[@]}" --out "$out/frames/$name" --every 50 \
+    --trace "$out/$name.csv" > "$out/frames/$name.log" 2>&1; then
     echo "trace_final_eval.sh: coder_sim_view failed on scene $e (see $out/frames/$name.log)" >&2
     exit 1
   fi
