@@ -4,9 +4,12 @@
 # reward and the critic's q), for scripts/critic_check.py and
 # scripts/move_traces.py. Each scene's return is checked against the one the
 # run logged in episodes.csv, so the traces are known to be the episodes the
-# run's final success rate counted.
+# run's final success rate counted. With --expert the simulator's scripted
+# expert acts in the same scenes instead, and the run's critic scores its
+# actions: set against the run's own traces, it tells a critic that knows a
+# better episode than its actor finds from one that does not.
 #
-# Usage: scripts/trace_final_eval.sh <run dir> <out dir> [--episodes N] [--config F]
+# Usage: scripts/trace_final_eval.sh <run dir> <out dir> [--episodes N] [--config F] [--expert]
 #   <run dir>    a coder_experiment run directory with summary.yaml,
 #                episodes.csv and checkpoint.pt (runs/<name>; the copies in
 #                docs/results/runs have no checkpoint)
@@ -15,13 +18,16 @@
 #   --episodes N trace only the first N scenes (default: all final_episodes)
 #   --config F   the configuration the run was trained with, when it was not
 #                config/coder.yaml (coder_experiment --config F)
-# Exit status: 0 when every traced return matches the run's, 1 when one does
-# not, 2 on bad arguments or a run directory that lacks a file.
+#   --expert     the expert acts, the checkpoint's critic gives q; returns
+#                are the expert's, so they are not checked against the log
+# Exit status: 0 when every traced return matches the run's (with --expert:
+# when every scene was traced), 1 when one does not, 2 on bad arguments or a
+# run directory that lacks a file.
 # CODER_SIM_VIEW=<binary> replaces the workspace's coder_sim_view.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 view=${CODER_SIM_VIEW:-$root/catkin_ws/devel/lib/coder/coder_sim_view}
-usage="usage: trace_final_eval.sh <run dir> <out dir> [--episodes N] [--config F]"
+usage="usage: trace_final_eval.sh <run dir> <out dir> [--episodes N] [--config F] [--expert]"
 die() {
   echo "trace_final_eval.sh: $1" >&2
   [ "${2:-}" = usage ] && echo "$usage" >&2
@@ -34,21 +40,27 @@ out=${2%/}
 shift 2
 limit=
 config=()
+actor=()
 while [ $# -gt 0 ]; do
   case $1 in
     --episodes)
       [ $# -ge 2 ] || die "--episodes needs a value" usage
       [[ $2 =~ ^[1-9][0-9]*$ ]] || die "--episodes '$2' is not a whole number >= 1" usage
       limit=$2
+      shift 2
       ;;
     --config)
       [ $# -ge 2 ] || die "--config needs a file" usage
       [ -f "$2" ] || die "--config: no file $2"
       config=(--config "$2")
+      shift 2
+      ;;
+    --expert)
+      actor=(--policy expert)
+      shift
       ;;
     *) die "unknown option '$1'" usage ;;
   esac
-  shift 2
 done
 for f in summary.yaml episodes.csv checkpoint.pt; do
   [ -f "$run/$f" ] || die "no $run/$f (a finished coder_experiment run directory has it)"
@@ -83,7 +95,7 @@ successes=0
 for ((e = 0; e < count; e++)); do
   name=$(printf 't%02d' "$e")
   if ! "$view" --task "$task" --run-seed "$seed" --final-scene "$e" \
-    --checkpoint "$run/checkpoint.pt" "${config[@]}" --out "$out/frames/$name" --every 50 \
+    --checkpoint "$run/checkpoint.pt" "${actor[@]}" "${config[@]}" --out "$out/frames/$name" --every 50 \
     --trace "$out/$name.csv" > "$out/frames/$name.log" 2>&1; then
     echo "trace_final_eval.sh: coder_sim_view failed on scene $e (see $out/frames/$name.log)" >&2
     exit 1
@@ -92,7 +104,9 @@ for ((e = 0; e < count; e++)); do
     $c["reward"] != "" { r += $c["reward"] } $c["success"] == 1 { s = 1 }
     END { printf "%d %d\n", r, s }' "$out/$name.csv")
   successes=$((successes + ok))
-  if [ "$ret" = "${logged[$e]}" ]; then
+  if [ ${#actor[@]} -gt 0 ]; then
+    echo "scene $e: success $ok, return $ret (expert; the run logged ${logged[$e]})"
+  elif [ "$ret" = "${logged[$e]}" ]; then
     echo "scene $e: success $ok, return $ret"
   else
     echo "scene $e: success $ok, return $ret, but the run logged ${logged[$e]}"

@@ -191,6 +191,26 @@ awk -F, 'NR == 2 && ($(NF-1) != "" || $NF != "") { exit 1 }
   "$scratch/trace.csv" || fail "sim_view trace: reward or q missing or malformed"
 out=$(/usr/bin/python3 "$src/scripts/critic_check.py" "$scratch/trace.csv" 2>&1) &&
   grep -q "^all: 1 episodes, mean q0 " <<<"$out" || fail "critic_check.py on a checkpoint's trace: $out"
+# With --policy expert the scripted expert acts (and succeeds) while the
+# checkpoint's critic scores its actions; a policy file beside a checkpoint
+# names two actors and is refused.
+out=$("$view" --task reach --seed 3 --policy expert --checkpoint "$scratch/coder/checkpoint.pt" \
+  --config "$src/test/data/smoke_coder.yaml" --out "$scratch/view_x" --trace "$scratch/trace_x.csv" 2>&1) ||
+  fail "sim_view, expert scored by a checkpoint: $out"
+grep -q "^task reach seed 3 policy expert (critic $scratch/coder/checkpoint.pt): success after" <<<"$out" ||
+  fail "sim_view, expert scored by a checkpoint: unexpected output: $out"
+awk -F, 'NR > 2 && $NF !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ { exit 1 }' "$scratch/trace_x.csv" ||
+  fail "sim_view, expert scored by a checkpoint: q missing"
+"$view" --task reach --seed 3 --out "$scratch/view_e" --trace "$scratch/trace_e.csv" > /dev/null 2>&1 ||
+  fail "sim_view with the expert alone"
+cmp -s <(cut -d, -f1-9 "$scratch/trace_e.csv") <(cut -d, -f1-9 "$scratch/trace_x.csv") ||
+  fail "sim_view, expert scored by a checkpoint: not the expert's episode"
+status=0
+out=$("$view" --task reach --policy "$scratch/policy.pt" --checkpoint "$scratch/coder/checkpoint.pt" \
+  --out "$scratch/v5" 2>&1) || status=$?
+[ "$status" -eq 2 ] && grep -qF -- "--policy '$scratch/policy.pt' and --checkpoint both name an actor" <<<"$out" ||
+  fail "sim_view with a policy file and a checkpoint: status $status, output: $out"
+[ ! -e "$scratch/v5.png" ] || fail "sim_view ran an episode with two actors"
 # scripts/trace_final_eval.sh replays a run's final evaluation scene by scene
 # and checks every return against the run's episodes.csv; a log that
 # disagrees (here a return no 50-step episode can have) fails it, and a run
@@ -214,6 +234,14 @@ out=$(CODER_SIM_VIEW=$view "$tracer" "$scratch/tampered" "$scratch/final_t" "${s
 [ "$status" -eq 1 ] && grep -q "^scene 1: .*, but the run logged 51$" <<<"$out" &&
   grep -qF "1 of 2 returns differ from the run's" <<<"$out" ||
   fail "trace_final_eval.sh on a log that disagrees: status $status: $out"
+# With --expert the expert acts in the same scenes (and succeeds in both), the
+# critic scores it, and the log is not held against its returns.
+out=$(CODER_SIM_VIEW=$view "$tracer" "$scratch/tampered" "$scratch/final_x" --expert "${smoke[@]}" 2>&1) ||
+  fail "trace_final_eval.sh --expert: $out"
+grep -qx "reach seed $seed: 2 of 2 scenes succeeded; traces in $scratch/final_x" <<<"$out" &&
+  grep -q "^scene 1: success 1, return [0-9]* (expert; the run logged 51)$" <<<"$out" &&
+  awk -F, 'NR > 2 && $NF !~ /^-?[0-9.]+(e[-+]?[0-9]+)?$/ { exit 1 }' "$scratch/final_x/t01.csv" ||
+  fail "trace_final_eval.sh --expert: $out"
 mkdir -p "$scratch/published" && cp "$scratch/coder/summary.yaml" "$scratch/coder/episodes.csv" "$scratch/published"
 for bad in "$scratch/published $scratch/x:no $scratch/published/checkpoint.pt" \
            "$scratch/coder $scratch/x --episodes 3:--episodes 3: the run's final evaluation has only 2 scenes" \

@@ -11,7 +11,10 @@
 // goal, every free object's position, the success detector, the reward, and
 // (with --checkpoint) q: the critic's min(Q1, Q2) of the step's observation
 // and action, to set against the discounted return that followed
-// (scripts/critic_check.py). --run-seed S --final-scene E starts from scene E
+// (scripts/critic_check.py). With --checkpoint and --policy expert (or
+// random) that policy acts and the checkpoint's critic scores its actions:
+// what the critic thinks of the scripted expert's episode in a scene its own
+// actor fails. --run-seed S --final-scene E starts from scene E
 // (0-based) of the final evaluation of a run trained with --seed S, the
 // episode that run's final success rate counted (scripts/trace_final_eval.sh).
 #include <opencv2/core.hpp>
@@ -134,6 +137,7 @@ cv::Mat sideBySide(const std::vector<std::uint8_t>& obs, int side, int scale) {
 int main(int argc, char** argv) {
   std::string task = "pickup";
   std::string policy = "expert";
+  bool policy_given = false;
   std::string out = "sim_view";
   std::string root = CODER_SOURCE_DIR;
   std::string checkpoint;
@@ -159,6 +163,7 @@ int main(int argc, char** argv) {
           final_scene = cl.integerIn(0, 100000);
         } else if (key == "--policy") {
           policy = cl.value();
+          policy_given = true;
         } else if (key == "--out") {
           out = cl.value();
         } else if (key == "--every") {
@@ -186,6 +191,18 @@ int main(int argc, char** argv) {
                  kUsage);
     return 2;
   }
+  const bool scripted = policy == "expert" || policy == "random";
+  if (!checkpoint.empty() && policy_given && !scripted) {
+    std::fprintf(stderr,
+                 "coder_sim_view: --policy '%s' and --checkpoint both name an actor; with "
+                 "--checkpoint, --policy may only be expert or random (the checkpoint's critic "
+                 "then scores their actions)\n%s",
+                 policy.c_str(), kUsage);
+    return 2;
+  }
+  // The checkpoint acts unless a scripted policy was asked for.
+  const bool checkpoint_acts = !checkpoint.empty() && !policy_given;
+  std::string shown = policy;  // what acts, as the outcome line names it
   if (final_scene >= 0) {
     seed = coder::core::finalEvaluationSeed(static_cast<std::uint64_t>(run_seed),
                                             static_cast<int>(final_scene));
@@ -200,8 +217,8 @@ int main(int argc, char** argv) {
       coder::learning::TorchRuntime::configure(1);
       agent = std::make_unique<coder::learning::SacAgent>(config);
       agent->load(checkpoint);
-      policy = checkpoint;
-    } else if (policy != "expert" && policy != "random") {
+      shown = checkpoint_acts ? checkpoint : policy + " (critic " + checkpoint + ")";
+    } else if (!scripted) {
       coder::learning::TorchRuntime::configure(1);
       trained_policy =
           std::make_unique<coder::learning::Policy>(coder::learning::Policy::fromFile(policy));
@@ -222,17 +239,17 @@ int main(int argc, char** argv) {
     while (!result.done) {
       coder::core::Action a;
       double q = 0.0;
-      if (agent || trained_policy) {
+      if (checkpoint_acts || trained_policy) {
         const std::array<float, 4> act =
             agent ? agent->act(sim->observation(), true) : trained_policy->act(sim->observation());
         a = coder::core::Action{act[0], act[1], act[2], act[3]};
-        if (agent && trace) {
-          q = agent->criticValue(sim->observation(), act);
-        }
       } else if (policy == "expert") {
         a = sim->expertAction();
       } else {
         a = coder::core::Action{u(rng), u(rng), u(rng), u(rng)};
+      }
+      if (agent && trace) {
+        q = agent->criticValue(sim->observation(), {a.dx, a.dy, a.dz, a.gripper});
       }
       result = sim->step(a);
       success = success || result.success;
@@ -269,7 +286,7 @@ int main(int argc, char** argv) {
     cv::vconcat(rows, sheet);
     cv::imwrite(out + ".png", sheet);
     std::printf("task %s seed %llu policy %s: %s after %d steps (%s.png, %s.avi)\n", task.c_str(),
-                static_cast<unsigned long long>(seed), policy.c_str(),
+                static_cast<unsigned long long>(seed), shown.c_str(),
                 success ? "success" : "no success", sim->stepsTaken(), out.c_str(), out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "coder_sim_view: %s\n", e.what());
