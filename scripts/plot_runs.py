@@ -26,11 +26,15 @@ def main():
         sys.exit(__doc__)
     out, runs = sys.argv[1], sys.argv[2:]
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for run in runs:
+    # The default cycle has 10 colours; more runs than that get 20, so that no
+    # two curves share one.
+    colours = plt.get_cmap("tab20").colors if len(runs) > 10 else None
+    for i, run in enumerate(runs):
+        colour = colours[i % len(colours)] if colours else None
         label = os.path.basename(run.rstrip("/"))
         evals = read(os.path.join(run, "evals.csv"))
         top.plot([int(e["after_episode"]) for e in evals], [float(e["rate"]) for e in evals],
-                 marker="o", label=label)
+                 marker="o", label=label, color=colour)
         # A resumed run logs again the episodes after its last checkpoint:
         # the later row of an index is the one the run kept.
         train = {int(e["index"]): int(e["success"])
@@ -38,7 +42,7 @@ def main():
         xs = sorted(train)
         ys = [train[x] for x in xs]
         smooth = [sum(ys[max(0, i - 4):i + 1]) / len(ys[max(0, i - 4):i + 1]) for i in range(len(ys))]
-        bottom.plot(xs, smooth, label=label)
+        bottom.plot(xs, smooth, label=label, color=colour)
     top.set_ylabel("evaluation success rate")
     top.set_ylim(-0.05, 1.05)
     top.grid(alpha=0.3)
