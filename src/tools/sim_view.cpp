@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
         a = coder::core::Action{u(rng), u(rng), u(rng), u(rng)};
       }
       if (agent && trace) {
-        q = agent->criticValue(sim->observation(), {a.dx, a.dy, a.dz, a.gripper});
+        q = agent->criticValue(sim->observation(), a.toArray());
       }
       result = sim->step(a);
       success = success || result.success;
