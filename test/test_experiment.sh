@@ -39,6 +39,7 @@ refused "option --updates-per-step: 5000 is outside [0, 1000]" --updates-per-ste
 refused "option --demo-fraction: 1.5 is outside [0, 1]" --demo-fraction 1.5
 refused "option --critic-lr: 'fast' is not a number" --critic-lr fast
 refused "option --critic-tau: 2 is outside" --critic-tau 2
+refused "option --actor-lr: 0 is outside" --actor-lr 0
 refused "option --demos: '2x' is not a whole number" --demos 2x
 refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
 refused "option --seed needs a value" --task reach --seed
@@ -57,9 +58,10 @@ done
 
 for method in coder rad bc; do
   dir=$scratch/$method
-  # The CoDER run also overrides the critic's learning rate and target rate.
+  # The CoDER run also overrides the critic's learning rate and target rate
+  # and the actor's learning rate.
   critic=()
-  [ "$method" != coder ] || critic=(--critic-lr 0.0005 --critic-tau 0.02)
+  [ "$method" != coder ] || critic=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002)
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${critic[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
@@ -77,8 +79,10 @@ done
 grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_tau: 0.02$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_lr: 0.001$" "$scratch/rad/summary.yaml" &&
-  grep -q "^critic_tau: 0.01$" "$scratch/rad/summary.yaml" ||
-  fail "summary.yaml does not give the critic rates in effect"
+  grep -q "^critic_tau: 0.01$" "$scratch/rad/summary.yaml" &&
+  grep -q "^actor_lr: 0.0002$" "$scratch/coder/summary.yaml" &&
+  grep -q "^actor_lr: 0.001$" "$scratch/rad/summary.yaml" ||
+  fail "summary.yaml does not give the critic and actor rates in effect"
 # The summary gives the demo share only where SAC samples demos.
 for m in coder:0.5 rad:0 bc:0; do
   grep -q "^demo_fraction: ${m#*:}$" "$scratch/${m%%:*}/summary.yaml" ||

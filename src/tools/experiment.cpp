@@ -4,6 +4,7 @@
 //   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
+//                    [--actor-lr 5e-4]
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
 //                    [--config config/coder.yaml] [--checkpoint-every 5] [--threads 2]
@@ -60,6 +61,7 @@ struct Args {
   double demo_fraction = -1.0;     // negative: the config's
   double critic_lr = -1.0;         // negative: the config's
   double critic_tau = -1.0;        // negative: the config's
+  double actor_lr = -1.0;          // negative: the config's
   int threads = 0;                 // 0: the config's
   std::string run_dir;
   int eval_every = 10;
@@ -72,7 +74,7 @@ struct Args {
 const char* const kUsage =
     "usage: coder_experiment --task T --method coder|rad|bc [--demos N] [--seed S] "
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
-    "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] "
+    "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
@@ -106,6 +108,8 @@ Args parse(int argc, char** argv) {
           a.critic_lr = cl.realIn(1e-7, 1.0);
         } else if (key == "--critic-tau") {
           a.critic_tau = cl.realIn(1e-5, 1.0);
+        } else if (key == "--actor-lr") {
+          a.actor_lr = cl.realIn(1e-7, 1.0);
         } else if (key == "--threads") {
           a.threads = static_cast<int>(cl.integerIn(1, coder::core::CoderConfig::kMaxThreads));
         } else if (key == "--run-dir") {
@@ -140,12 +144,14 @@ Args parse(int argc, char** argv) {
     std::snprintf(clr, sizeof(clr), "_clr%g", a.critic_lr);
     char ctau[32];
     std::snprintf(ctau, sizeof(ctau), "_ctau%g", a.critic_tau);
+    char alr[32];
+    std::snprintf(alr, sizeof(alr), "_alr%g", a.actor_lr);
     a.run_dir = "runs/" + a.task + "_" + a.method + "_d" + std::to_string(a.demos) +
                 (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") +
                 (a.precision.empty() ? "" : "_" + a.precision) +
                 (a.updates_per_step < 0.0 ? "" : ups) + (a.demo_fraction < 0.0 ? "" : df) +
-                (a.critic_lr < 0.0 ? "" : clr) + (a.critic_tau < 0.0 ? "" : ctau) + "_s" +
-                std::to_string(a.seed);
+                (a.critic_lr < 0.0 ? "" : clr) + (a.critic_tau < 0.0 ? "" : ctau) +
+                (a.actor_lr < 0.0 ? "" : alr) + "_s" + std::to_string(a.seed);
   }
   return a;
 }
@@ -382,6 +388,9 @@ int main(int argc, char** argv) {
     if (args.critic_tau >= 0.0) {
       config.sac.critic_tau = args.critic_tau;
     }
+    if (args.actor_lr >= 0.0) {
+      config.sac.actor_lr = args.actor_lr;
+    }
     // The demo share applies only where SAC samples demos: not to RAD or a
     // run without demos (the buffer then samples uniformly anyway) nor to BC
     // (no SAC batches), so their config, and summary.yaml, say 0.
@@ -468,9 +477,10 @@ int main(int argc, char** argv) {
               << "\nupdates_per_step: " << config.sac.updates_per_step
               << "\ndemo_fraction: " << config.replay.demo_fraction
               << "\ncritic_lr: " << config.sac.critic_lr
-              << "\ncritic_tau: " << config.sac.critic_tau << "\nseed: " << args.seed
-              << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
-              << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
+              << "\ncritic_tau: " << config.sac.critic_tau << "\nactor_lr: " << config.sac.actor_lr
+              << "\nseed: " << args.seed << "\nthreads: " << config.threads
+              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
+              << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode
