@@ -60,9 +60,9 @@ for method in coder rad bc; do
   dir=$scratch/$method
   # The CoDER run also overrides the critic's learning rate and target rate
   # and the actor's learning rate.
-  critic=()
-  [ "$method" != coder ] || critic=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002)
-  "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${critic[@]}" --run-dir "$dir" \
+  overrides=()
+  [ "$method" != coder ] || overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002)
+  "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
   for f in episodes.csv evals.csv summary.yaml checkpoint.pt loop_state.txt; do
@@ -83,6 +83,21 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_lr: 0.0002$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_lr: 0.001$" "$scratch/rad/summary.yaml" ||
   fail "summary.yaml does not give the critic and actor rates in effect"
+# Without --run-dir a run is named after its task, method, demos, precision
+# and overrides, the overrides in a fixed order whatever the command line's
+# (published run directories carry these names).
+mkdir -p "$scratch/named"
+(cd "$scratch/named" &&
+  "$exe" --task reach --method rad --episodes 0 --final-eval 0 --config "$src/test/data/smoke_coder.yaml" \
+    --actor-lr 0.0002 --precision fp32 --critic-tau 0.02 --updates-per-step 2 > log 2>&1) ||
+  { cat "$scratch/named/log"; fail "run without --run-dir exited non-zero"; }
+[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_s0/summary.yaml" ] ||
+  fail "default run directory not named as before: $(ls "$scratch/named/runs")"
+grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_s0/summary.yaml" ||
+  fail "default-named run: summary.yaml does not give actor_lr 0.0002"
+grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
+  fail "run with --final-eval 0: no 'no final evaluation' line in $(cat "$scratch/named/log")"
+echo "ok: default run directory name"
 # The summary gives the demo share only where SAC samples demos.
 for m in coder:0.5 rad:0 bc:0; do
   grep -q "^demo_fraction: ${m#*:}$" "$scratch/${m%%:*}/summary.yaml" ||

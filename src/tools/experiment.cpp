@@ -4,7 +4,7 @@
 //   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
-//                    [--actor-lr 5e-4]
+//                    [--actor-lr 5e-4]  (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
 //                    [--config config/coder.yaml] [--checkpoint-every 5] [--threads 2]
@@ -48,6 +48,33 @@ namespace {
 using coder::core::LoopState;
 using coder::core::Metrics;
 
+// A number in the config that one run may set from the command line: its
+// option, the suffix it adds to the default run directory's name, the range
+// the option accepts, and the field it replaces. The table's order is the
+// order of the suffixes, so it only grows at the end (run directories of
+// earlier runs keep their names).
+struct Override {
+  const char* option;
+  const char* suffix;
+  double min;
+  double max;
+  double& (*field)(coder::core::CoderConfig&);
+};
+
+const Override kOverrides[] = {
+    {"--updates-per-step", "ups", 0.0, coder::core::SacConfig::kMaxUpdatesPerStep,
+     [](coder::core::CoderConfig& c) -> double& { return c.sac.updates_per_step; }},
+    {"--demo-fraction", "df", 0.0, 1.0,
+     [](coder::core::CoderConfig& c) -> double& { return c.replay.demo_fraction; }},
+    {"--critic-lr", "clr", 1e-7, 1.0,
+     [](coder::core::CoderConfig& c) -> double& { return c.sac.critic_lr; }},
+    {"--critic-tau", "ctau", 1e-5, 1.0,
+     [](coder::core::CoderConfig& c) -> double& { return c.sac.critic_tau; }},
+    {"--actor-lr", "alr", 1e-7, 1.0,
+     [](coder::core::CoderConfig& c) -> double& { return c.sac.actor_lr; }},
+};
+constexpr std::size_t kOverrideCount = sizeof(kOverrides) / sizeof(kOverrides[0]);
+
 struct Args {
   std::string task = "pickup";
   std::string method = "coder";
@@ -56,13 +83,9 @@ struct Args {
   int episodes = 80;
   bool pretrain = true;
   bool augment = true;
-  std::string precision;           // empty: the config's
-  double updates_per_step = -1.0;  // negative: the config's
-  double demo_fraction = -1.0;     // negative: the config's
-  double critic_lr = -1.0;         // negative: the config's
-  double critic_tau = -1.0;        // negative: the config's
-  double actor_lr = -1.0;          // negative: the config's
-  int threads = 0;                 // 0: the config's
+  std::string precision;          // empty: the config's
+  std::vector<double> overrides;  // one per kOverrides entry; negative: the config's
+  int threads = 0;                // 0: the config's
   std::string run_dir;
   int eval_every = 10;
   int eval_episodes = 10;
@@ -78,9 +101,20 @@ const char* const kUsage =
     "[--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
+// The entry of kOverrides for an option, or null.
+const Override* findOverride(const std::string& option) {
+  for (const Override& o : kOverrides) {
+    if (option == o.option) {
+      return &o;
+    }
+  }
+  return nullptr;
+}
+
 // Reads the options; exits with the usage text on --help (0) or a bad one (2).
 Args parse(int argc, char** argv) {
   Args a;
+  a.overrides.assign(kOverrideCount, -1.0);
   const auto status = coder::core::readCommandLine(
       argc, argv, "coder_experiment", kUsage, [&](coder::core::CommandLine& cl) {
         const std::string& key = cl.option();
@@ -100,16 +134,8 @@ Args parse(int argc, char** argv) {
           a.augment = false;
         } else if (key == "--precision") {
           a.precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
-        } else if (key == "--demo-fraction") {
-          a.demo_fraction = cl.realIn(0.0, 1.0);
-        } else if (key == "--updates-per-step") {
-          a.updates_per_step = cl.realIn(0.0, coder::core::SacConfig::kMaxUpdatesPerStep);
-        } else if (key == "--critic-lr") {
-          a.critic_lr = cl.realIn(1e-7, 1.0);
-        } else if (key == "--critic-tau") {
-          a.critic_tau = cl.realIn(1e-5, 1.0);
-        } else if (key == "--actor-lr") {
-          a.actor_lr = cl.realIn(1e-7, 1.0);
+        } else if (const Override* o = findOverride(key)) {
+          a.overrides[static_cast<std::size_t>(o - kOverrides)] = cl.realIn(o->min, o->max);
         } else if (key == "--threads") {
           a.threads = static_cast<int>(cl.integerIn(1, coder::core::CoderConfig::kMaxThreads));
         } else if (key == "--run-dir") {
@@ -136,22 +162,17 @@ Args parse(int argc, char** argv) {
     a.pretrain = false;
   }
   if (a.run_dir.empty()) {
-    char ups[32];
-    std::snprintf(ups, sizeof(ups), "_ups%g", a.updates_per_step);
-    char df[32];
-    std::snprintf(df, sizeof(df), "_df%g", a.demo_fraction);
-    char clr[32];
-    std::snprintf(clr, sizeof(clr), "_clr%g", a.critic_lr);
-    char ctau[32];
-    std::snprintf(ctau, sizeof(ctau), "_ctau%g", a.critic_tau);
-    char alr[32];
-    std::snprintf(alr, sizeof(alr), "_alr%g", a.actor_lr);
     a.run_dir = "runs/" + a.task + "_" + a.method + "_d" + std::to_string(a.demos) +
                 (a.pretrain ? "" : "_nopre") + (a.augment ? "" : "_noaug") +
-                (a.precision.empty() ? "" : "_" + a.precision) +
-                (a.updates_per_step < 0.0 ? "" : ups) + (a.demo_fraction < 0.0 ? "" : df) +
-                (a.critic_lr < 0.0 ? "" : clr) + (a.critic_tau < 0.0 ? "" : ctau) +
-                (a.actor_lr < 0.0 ? "" : alr) + "_s" + std::to_string(a.seed);
+                (a.precision.empty() ? "" : "_" + a.precision);
+    for (std::size_t i = 0; i < kOverrideCount; ++i) {
+      if (a.overrides[i] >= 0.0) {
+        char value[40];
+        std::snprintf(value, sizeof(value), "_%s%g", kOverrides[i].suffix, a.overrides[i]);
+        a.run_dir += value;
+      }
+    }
+    a.run_dir += "_s" + std::to_string(a.seed);
   }
   return a;
 }
@@ -376,20 +397,10 @@ int main(int argc, char** argv) {
     if (!args.precision.empty()) {
       config.precision = args.precision;
     }
-    if (args.updates_per_step >= 0.0) {
-      config.sac.updates_per_step = args.updates_per_step;
-    }
-    if (args.demo_fraction >= 0.0) {
-      config.replay.demo_fraction = args.demo_fraction;
-    }
-    if (args.critic_lr >= 0.0) {
-      config.sac.critic_lr = args.critic_lr;
-    }
-    if (args.critic_tau >= 0.0) {
-      config.sac.critic_tau = args.critic_tau;
-    }
-    if (args.actor_lr >= 0.0) {
-      config.sac.actor_lr = args.actor_lr;
+    for (std::size_t i = 0; i < kOverrideCount; ++i) {
+      if (args.overrides[i] >= 0.0) {
+        kOverrides[i].field(config) = args.overrides[i];
+      }
     }
     // The demo share applies only where SAC samples demos: not to RAD or a
     // run without demos (the buffer then samples uniformly anyway) nor to BC
@@ -486,8 +497,12 @@ int main(int argc, char** argv) {
               << "\nfirst_success_episode: " << state.first_success_episode
               << "\nfirst_success_wall_time: " << state.first_success_wall_time
               << "\nwall_time: " << observer.elapsed() << "\n";
-      std::printf("done: %d/%d final successes, %.0f s\n", observer.finalSuccesses(),
-                  observer.finalEpisodes(), observer.elapsed());
+      if (observer.finalEpisodes() > 0) {
+        std::printf("done: %d/%d final successes, %.0f s\n", observer.finalSuccesses(),
+                    observer.finalEpisodes(), observer.elapsed());
+      } else {
+        std::printf("done: no final evaluation (--final-eval 0), %.0f s\n", observer.elapsed());
+      }
     } else {
       std::printf("%s already finished; see summary.yaml\n", args.run_dir.c_str());
     }
