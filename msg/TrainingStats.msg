@@ -6,7 +6,8 @@ string phase                 # "waiting_for_demos", "pretraining", "training" or
 float32 critic_loss          # mean squared TD error of both Q heads
 float32 actor_loss           # alpha * log pi - min Q
 float32 alpha                # SAC temperature
-float32 entropy              # estimated policy entropy [nats]
+float32 entropy              # entropy of the actor's Gaussian before tanh [nats]
+float32 policy_entropy       # -E[log pi] of the squashed policy, what alpha steers to -|A| [nats]
 float32 mean_q               # mean Q of the sampled batch
 float32 contrastive_loss     # InfoNCE loss (pre-training only, NaN otherwise)
 float32 contrastive_accuracy # share of anchors whose positive scores highest [0, 1]

@@ -11,6 +11,42 @@
 namespace coder {
 namespace core {
 
+namespace {
+
+std::size_t columns(const std::string& header) {
+  return static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+}
+
+}  // namespace
+
+std::string CsvLog::withHeader(const std::string& path, const std::string& text,
+                               const std::string& header) {
+  const std::size_t eol = text.find('\n');
+  const std::string old = text.substr(0, eol);
+  if (old == header) {
+    return text;
+  }
+  if (old.empty() || header.compare(0, old.size() + 1, old + ",") != 0) {
+    throw Error(path + ": its columns '" + old + "' are not '" + header +
+                "' (written by another version?); move it aside to start a new log");
+  }
+  // Columns added at the end since the file was written: the rows it has get
+  // "nan" for them, and the file is replaced in one step.
+  std::string pad;
+  for (std::size_t i = columns(old); i < columns(header); ++i) {
+    pad += ",nan";
+  }
+  std::string migrated = header + "\n";
+  std::size_t begin = eol == std::string::npos ? text.size() : eol + 1;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    migrated.append(text, begin, end - begin).append(pad).append("\n");
+    begin = end + 1;
+  }
+  AtomicFile::write(path, migrated);
+  return migrated;
+}
+
 CsvLog::CsvLog(const std::string& path, const std::string& header) {
   std::string existing;
   {
@@ -18,6 +54,9 @@ CsvLog::CsvLog(const std::string& path, const std::string& header) {
     if (in) {
       existing.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
+  }
+  if (!existing.empty()) {
+    existing = withHeader(path, existing, header);
   }
   out_.open(path, std::ios::app);
   if (!out_) {

@@ -311,7 +311,7 @@ Metrics SacAgent::update(const Batch& batch) {
 
   Metrics metrics;
   const bool actor_step = m.updates % m.cfg.sac.actor_update_every == 0;
-  torch::Tensor actor_loss, alpha_loss, entropy;
+  torch::Tensor actor_loss, alpha_loss, entropy, policy_entropy;
   if (actor_step) {
     const torch::Tensor hd = h.detach();
     const ActorOutput out = m.actor->forward(hd, true);
@@ -319,9 +319,14 @@ Metrics SacAgent::update(const Batch& batch) {
     const torch::Tensor q = torch::min(m.q1->forward(zd, out.pi), m.q2->forward(zd, out.pi));
     actor_loss = (m.alpha().detach() * out.log_pi - q).mean();
     alpha_loss = (m.alpha() * (-out.log_pi - m.target_entropy).detach()).mean();
+    // The Gaussian's entropy before tanh, and the squashed policy's, -E[log pi]
+    // over the batch (one sample per state), which the temperature steers
+    // towards target_entropy; tanh contracts, so the squashed one is the
+    // lower in expectation, far lower when the mean saturates.
     entropy = (0.5 * static_cast<double>(out.log_std.size(1)) * (1.0 + std::log(2.0 * M_PI)) +
                out.log_std.sum(1))
                   .mean();
+    policy_entropy = -out.log_pi.detach().mean();
   }
 
   // Nothing is stepped unless every loss is finite.
@@ -350,6 +355,7 @@ Metrics SacAgent::update(const Batch& batch) {
     metrics["actor_loss"] = actor_loss.item<double>();
     metrics["alpha_loss"] = alpha_loss.item<double>();
     metrics["entropy"] = entropy.item<double>();
+    metrics["policy_entropy"] = policy_entropy.item<double>();
   }
   if (m.updates % m.cfg.sac.target_update_every == 0) {
     softUpdate(*m.target_q1, *m.q1, m.cfg.sac.critic_tau);

@@ -100,7 +100,7 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   }
   train_csv_ = std::make_unique<core::CsvLog>(
       run_dir_ + "/train.csv",
-      "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed");
+      "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy");
   pretrain_csv_ =
       std::make_unique<core::CsvLog>(run_dir_ + "/pretrain.csv", "iteration,loss,accuracy,elapsed");
   policy_pub_ = nh_.advertise<coder::PolicyWeights>("learner/policy", 1, /*latch=*/true);
@@ -243,6 +243,7 @@ void LearnerServer::run() {
         s.actor_loss = metric(latest, "actor_loss");
         s.alpha = metric(latest, "alpha");
         s.entropy = metric(latest, "entropy");
+        s.policy_entropy = metric(latest, "policy_entropy");
         s.mean_q = metric(latest, "mean_q");
         s.contrastive_loss = NAN;
         s.contrastive_accuracy = NAN;
@@ -251,7 +252,7 @@ void LearnerServer::run() {
         stats_pub_.publish(s);
         train_csv_->row() << n << "," << s.critic_loss << "," << s.actor_loss << "," << s.alpha
                           << "," << s.entropy << "," << s.mean_q << "," << metric(latest, "bc_loss")
-                          << "," << (now - started_).toSec() << "\n";
+                          << "," << (now - started_).toSec() << "," << s.policy_entropy << "\n";
         train_csv_->flush();
         last_report = now;
         updates_at_report = n;

@@ -201,7 +201,8 @@ struct LogSpec {
 const LogSpec kLogs[kLogCount] = {
     {"episodes.csv", "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"},
     {"evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed"},
-    {"train.csv", "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed"},
+    {"train.csv",
+     "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy"},
     {"pretrain.csv", "iteration,loss,accuracy,elapsed"},
 };
 const char* const kStateMark = "loop state:\n";
@@ -349,7 +350,8 @@ class RunObserver : public coder::core::LoopObserver {
       logs_[kTrainLog].row() << updates << "," << metric(m, "critic_loss") << ","
                              << metric(m, "actor_loss") << "," << metric(m, "alpha") << ","
                              << metric(m, "entropy") << "," << metric(m, "mean_q") << ","
-                             << metric(m, "bc_loss") << "," << elapsed() << "\n";
+                             << metric(m, "bc_loss") << "," << elapsed() << ","
+                             << metric(m, "policy_entropy") << "\n";
       logs_[kTrainLog].flush();
     }
   }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "coder/core/csv_log.h"
+#include "coder/core/error.h"
 
 namespace coder {
 namespace core {
@@ -54,6 +55,34 @@ TEST(CsvLog, EndsARowAKillCutShortBeforeAppending) {
     log.row() << "5,6\n";
   }
   EXPECT_EQ(contents(path), "a,b\n1,2\n3,\n5,6\n");
+  std::remove(path.c_str());
+}
+
+TEST(CsvLog, AFileWithoutTheNewLastColumnsGetsNanInThem) {
+  const std::string path = tempPath("added");
+  put(path, "a,b\n1,2\n3,4\n");
+  {
+    CsvLog log(path, "a,b,c,d");
+    EXPECT_EQ(log.rows(), 2U);
+    log.row() << "5,6,7,8\n";
+  }
+  EXPECT_EQ(contents(path), "a,b,c,d\n1,2,nan,nan\n3,4,nan,nan\n5,6,7,8\n");
+  std::remove(path.c_str());
+}
+
+TEST(CsvLog, RefusesAFileWithOtherColumnsAndLeavesItAlone) {
+  const std::string path = tempPath("other");
+  for (const char* header : {"a,b", "a,c,d", "ab"}) {
+    put(path, "a,x\n1,2\n");
+    try {
+      CsvLog log(path, header);
+      ADD_FAILURE() << "no error for header " << header;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": its columns 'a,x' are not"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(contents(path), "a,x\n1,2\n");
+  }
   std::remove(path.c_str());
 }
 

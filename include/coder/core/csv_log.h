@@ -11,7 +11,11 @@ namespace core {
 /// resumed run continues the same file. Rows are flushed by the caller.
 class CsvLog {
  public:
-  /// @throws Error naming the path when it cannot be opened.
+  /// An existing file whose header lacks columns at the end of `header` (a
+  /// log written before they were added) is rewritten with `header`, its rows
+  /// holding "nan" in the new columns.
+  /// @throws Error naming the path when it cannot be opened, or when its
+  ///         header is another one: nothing is then written to it.
   CsvLog(const std::string& path, const std::string& header);
 
   /// Starts the next row; the caller writes its fields and the "\n".
@@ -38,6 +42,10 @@ class CsvLog {
   static std::size_t keepRowsUpTo(const std::string& path, double limit);
 
  private:
+  /// `text` (a file's contents) under `header`, migrated as the constructor says.
+  static std::string withHeader(const std::string& path, const std::string& text,
+                                const std::string& header);
+
   std::ofstream out_;
   std::size_t rows_ = 0;
 };

@@ -45,7 +45,9 @@ class SacAgent : public core::Agent {
 
   /// One SAC update (critic every call; actor, temperature and targets on
   /// their schedule). Metrics: critic_loss, mean_q, and on actor steps
-  /// actor_loss, alpha, entropy, alpha_loss.
+  /// actor_loss, alpha, alpha_loss, entropy (of the Gaussian before tanh) and
+  /// policy_entropy (-E[log pi] of the squashed policy over the batch: what
+  /// the temperature steers towards -|A|; below entropy in expectation).
   /// @throws InvalidInput when the batch is malformed or holds NaN/inf, or a
   ///         loss is not finite; the weights are then left untouched.
   Metrics update(const Batch& batch) override;
