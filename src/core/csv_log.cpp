@@ -17,10 +17,10 @@ std::size_t columns(const std::string& header) {
   return static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
 }
 
-}  // namespace
-
-std::string CsvLog::withHeader(const std::string& path, const std::string& text,
-                               const std::string& header) {
+// `text` (the contents of the file at `path`) under `header`, migrated as the
+// CsvLog constructor says.
+std::string withHeader(const std::string& path, const std::string& text,
+                       const std::string& header) {
   const std::size_t eol = text.find('\n');
   const std::string old = text.substr(0, eol);
   if (old == header) {
@@ -46,6 +46,8 @@ std::string CsvLog::withHeader(const std::string& path, const std::string& text,
   AtomicFile::write(path, migrated);
   return migrated;
 }
+
+}  // namespace
 
 CsvLog::CsvLog(const std::string& path, const std::string& header) {
   std::string existing;

@@ -14,6 +14,7 @@
 #include "coder/core/critic_watch.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
+#include "coder/core/metrics.h"
 #include "coder/learning/torch_runtime.h"
 
 namespace coder {
@@ -98,9 +99,7 @@ LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : n
   if (dropped > 0) {
     ROS_INFO_STREAM("learner: dropped " << dropped << " log rows written after the checkpoint");
   }
-  train_csv_ = std::make_unique<core::CsvLog>(
-      run_dir_ + "/train.csv",
-      "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy");
+  train_csv_ = std::make_unique<core::CsvLog>(run_dir_ + "/train.csv", core::kTrainLogColumns);
   pretrain_csv_ =
       std::make_unique<core::CsvLog>(run_dir_ + "/pretrain.csv", "iteration,loss,accuracy,elapsed");
   policy_pub_ = nh_.advertise<coder::PolicyWeights>("learner/policy", 1, /*latch=*/true);

@@ -37,6 +37,7 @@
 #include "coder/core/critic_watch.h"
 #include "coder/core/csv_log.h"
 #include "coder/core/error.h"
+#include "coder/core/metrics.h"
 #include "coder/core/training_loop.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
@@ -201,8 +202,7 @@ struct LogSpec {
 const LogSpec kLogs[kLogCount] = {
     {"episodes.csv", "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"},
     {"evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed"},
-    {"train.csv",
-     "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy"},
+    {"train.csv", coder::core::kTrainLogColumns},
     {"pretrain.csv", "iteration,loss,accuracy,elapsed"},
 };
 const char* const kStateMark = "loop state:\n";

@@ -42,10 +42,6 @@ class CsvLog {
   static std::size_t keepRowsUpTo(const std::string& path, double limit);
 
  private:
-  /// `text` (a file's contents) under `header`, migrated as the constructor says.
-  static std::string withHeader(const std::string& path, const std::string& text,
-                                const std::string& header);
-
   std::ofstream out_;
   std::size_t rows_ = 0;
 };

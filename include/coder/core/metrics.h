@@ -9,5 +9,12 @@ namespace core {
 /// Named scalars an update or an episode reports for the caller to log.
 using Metrics = std::map<std::string, double>;
 
+/// The columns of train.csv, which the learner node and coder_experiment both
+/// write, one row per few SAC updates: the update count, those updates'
+/// metrics, the seconds since the run started, and columns added later at
+/// the end (CsvLog gives an older log "nan" in them).
+constexpr const char* kTrainLogColumns =
+    "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy";
+
 }  // namespace core
 }  // namespace coder
