@@ -1,6 +1,10 @@
 #include "coder/ros/conversions.h"
 
+#include <ros/time.h>
+
 #include <cmath>
+
+#include "coder/core/error.h"
 
 namespace coder {
 namespace bridge {
@@ -32,6 +36,35 @@ sensor_msgs::CameraInfo cameraInfo(int side, double fovy_deg, const std_msgs::He
   info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   info.P = {f, 0, c, 0, 0, f, c, 0, 0, 0, 1, 0};
   return info;
+}
+
+coder::TrainingStats trainingStats(const std::string& phase, std::uint64_t updates,
+                                   std::uint64_t env_steps, const core::Metrics& metrics) {
+  const bool pretraining = phase == "pretraining";
+  const bool training = phase == "training";
+  if (!pretraining && !training && phase != "waiting_for_demos") {
+    throw InvalidInput("learner stats: phase '" + phase +
+                       "' is not waiting_for_demos, pretraining or training");
+  }
+  const auto take = [&](bool measured, const char* key) {
+    const auto it = metrics.find(key);
+    return measured && it != metrics.end() ? static_cast<float>(it->second) : NAN;
+  };
+  coder::TrainingStats s;
+  s.header.stamp = ros::Time::now();
+  s.phase = phase;
+  s.updates = updates;
+  s.env_steps = env_steps;
+  s.critic_loss = take(training, "critic_loss");
+  s.actor_loss = take(training, "actor_loss");
+  s.alpha = take(training, "alpha");
+  s.entropy = take(training, "entropy");
+  s.policy_entropy = take(training, "policy_entropy");
+  s.mean_q = take(training, "mean_q");
+  s.contrastive_loss = take(pretraining, "contrastive_loss");
+  s.contrastive_accuracy = take(pretraining, "contrastive_accuracy");
+  s.updates_per_second = NAN;
+  return s;
 }
 
 }  // namespace bridge

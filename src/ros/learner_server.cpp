@@ -16,6 +16,7 @@
 #include "coder/core/error.h"
 #include "coder/core/metrics.h"
 #include "coder/learning/torch_runtime.h"
+#include "coder/ros/conversions.h"
 
 namespace coder {
 namespace bridge {
@@ -169,6 +170,7 @@ void LearnerServer::run() {
   RosReplayStore::waitForServices(600.0);
   ROS_INFO("learner: waiting for %d demonstration episodes in the replay buffer", demos_);
   while (ros::ok() && store_.demoEpisodes() < static_cast<std::uint64_t>(demos_)) {
+    stats_pub_.publish(trainingStats("waiting_for_demos", 0, 0, {}));
     ros::WallDuration(1.0).sleep();
   }
   if (!ros::ok()) {
@@ -183,11 +185,7 @@ void LearnerServer::run() {
       if (i % 100 == 0 || i == total) {
         ROS_INFO("learner: pre-training %d/%d, contrastive loss %.3f, accuracy %.2f", i, total,
                  m.at("contrastive_loss"), m.at("contrastive_accuracy"));
-        coder::TrainingStats s;
-        s.header.stamp = ros::Time::now();
-        s.phase = "pretraining";
-        s.contrastive_loss = metric(m, "contrastive_loss");
-        s.contrastive_accuracy = metric(m, "contrastive_accuracy");
+        const coder::TrainingStats s = trainingStats("pretraining", 0, 0, m);
         stats_pub_.publish(s);
         pretrain_csv_->row() << i << "," << s.contrastive_loss << "," << s.contrastive_accuracy
                              << "," << (ros::WallTime::now() - started_).toSec() << "\n";
@@ -233,19 +231,8 @@ void LearnerServer::run() {
       }
       if (n % stats_every_ == 0) {
         const ros::WallTime now = ros::WallTime::now();
-        coder::TrainingStats s;
-        s.header.stamp = ros::Time::now();
-        s.updates = static_cast<std::uint64_t>(n);
-        s.env_steps = online;
-        s.phase = "training";
-        s.critic_loss = metric(latest, "critic_loss");
-        s.actor_loss = metric(latest, "actor_loss");
-        s.alpha = metric(latest, "alpha");
-        s.entropy = metric(latest, "entropy");
-        s.policy_entropy = metric(latest, "policy_entropy");
-        s.mean_q = metric(latest, "mean_q");
-        s.contrastive_loss = NAN;
-        s.contrastive_accuracy = NAN;
+        coder::TrainingStats s =
+            trainingStats("training", static_cast<std::uint64_t>(n), online, latest);
         s.updates_per_second =
             static_cast<float>((n - updates_at_report) / (now - last_report).toSec());
         stats_pub_.publish(s);

@@ -159,5 +159,69 @@ TEST(Conversions, ActionRoundTripsAndRejectsBadValues) {
   }
 }
 
+// trainingStats stamps its message with ros::Time, which needs initialising
+// outside a node.
+class LearnerStats : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { ros::Time::init(); }
+};
+
+// Every metric the learner can report, each a finite value.
+core::Metrics allMetrics() {
+  return {{"critic_loss", 0.5}, {"actor_loss", -3.0},      {"alpha", 0.08},
+          {"entropy", 4.2},     {"policy_entropy", 1.1},   {"mean_q", 12.0},
+          {"bc_loss", 0.2},     {"contrastive_loss", 2.5}, {"contrastive_accuracy", 0.4}};
+}
+
+bool sacAllNan(const coder::TrainingStats& s) {
+  return std::isnan(s.critic_loss) && std::isnan(s.actor_loss) && std::isnan(s.alpha) &&
+         std::isnan(s.entropy) && std::isnan(s.policy_entropy) && std::isnan(s.mean_q);
+}
+
+TEST_F(LearnerStats, WaitingForDemosReportsNoMetric) {
+  const coder::TrainingStats s = bridge::trainingStats("waiting_for_demos", 0, 0, allMetrics());
+  EXPECT_EQ(s.phase, "waiting_for_demos");
+  EXPECT_TRUE(sacAllNan(s));
+  EXPECT_TRUE(std::isnan(s.contrastive_loss));
+  EXPECT_TRUE(std::isnan(s.contrastive_accuracy));
+  EXPECT_TRUE(std::isnan(s.updates_per_second));
+}
+
+TEST_F(LearnerStats, PretrainingReportsOnlyTheContrastiveMetrics) {
+  const coder::TrainingStats s = bridge::trainingStats("pretraining", 0, 0, allMetrics());
+  EXPECT_EQ(s.phase, "pretraining");
+  EXPECT_TRUE(sacAllNan(s)) << "critic_loss " << s.critic_loss << ", alpha " << s.alpha;
+  EXPECT_FLOAT_EQ(s.contrastive_loss, 2.5F);
+  EXPECT_FLOAT_EQ(s.contrastive_accuracy, 0.4F);
+}
+
+TEST_F(LearnerStats, TrainingReportsTheSacMetricsAndNaNForMissingOnes) {
+  coder::TrainingStats s = bridge::trainingStats("training", 400, 100, allMetrics());
+  EXPECT_EQ(s.updates, 400U);
+  EXPECT_EQ(s.env_steps, 100U);
+  EXPECT_FLOAT_EQ(s.critic_loss, 0.5F);
+  EXPECT_FLOAT_EQ(s.actor_loss, -3.0F);
+  EXPECT_FLOAT_EQ(s.alpha, 0.08F);
+  EXPECT_FLOAT_EQ(s.entropy, 4.2F);
+  EXPECT_FLOAT_EQ(s.policy_entropy, 1.1F);
+  EXPECT_FLOAT_EQ(s.mean_q, 12.0F);
+  EXPECT_TRUE(std::isnan(s.contrastive_loss));
+  EXPECT_TRUE(std::isnan(s.contrastive_accuracy));
+  core::Metrics partial = allMetrics();
+  partial.erase("mean_q");
+  s = bridge::trainingStats("training", 400, 100, partial);
+  EXPECT_TRUE(std::isnan(s.mean_q));
+  EXPECT_FLOAT_EQ(s.alpha, 0.08F);
+}
+
+TEST_F(LearnerStats, AnotherPhaseIsRefusedByName) {
+  try {
+    bridge::trainingStats("bc", 0, 0, {});
+    FAIL() << "no error for phase 'bc'";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("'bc'"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace coder

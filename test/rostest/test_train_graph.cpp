@@ -1,16 +1,20 @@
 // End to end on the ROS graph: demonstrations are collected and stored as
 // demos, pre-training runs and a policy reaches the actor, the actor's
-// transitions reach the replay buffer, and an evaluation with a learned
-// policy is reported.
+// transitions reach the replay buffer, an evaluation with a learned policy
+// is reported, and learner/stats reports SAC metrics.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
 #include <coder/EpisodeResult.h>
 #include <coder/PolicyWeights.h>
 #include <coder/Stats.h>
+#include <coder/TrainingStats.h>
 
 #include <atomic>
+#include <cmath>
 #include <fstream>
+#include <mutex>
+#include <sstream>
 #include <string>
 
 #include "rostest_util.h"
@@ -29,6 +33,49 @@ void onEpisode(const coder::EpisodeResult::ConstPtr& msg) {
   }
   if (!msg->evaluation && msg->policy_version >= 1) {
     ++g_training_episodes;
+  }
+}
+
+// How many learner/stats messages of the training phase came, and the first
+// message of any phase that broke the phase's rule (a metric the phase
+// measures is NaN, or one it does not is not NaN). This node starts after
+// the graph, usually once the 2 demos are in and pre-training is over, so
+// the earlier phases are checked where they are heard and, always, by
+// test_ros_messages (LearnerStats.*).
+struct StatsSeen {
+  std::mutex mutex;
+  int training = 0;
+  std::string first_violation;
+};
+StatsSeen g_stats;
+
+void onStats(const coder::TrainingStats::ConstPtr& m) {
+  const bool sac_nan = std::isnan(m->critic_loss) && std::isnan(m->actor_loss) &&
+                       std::isnan(m->alpha) && std::isnan(m->entropy) &&
+                       std::isnan(m->policy_entropy) && std::isnan(m->mean_q);
+  const bool sac_finite = std::isfinite(m->critic_loss) && std::isfinite(m->actor_loss) &&
+                          std::isfinite(m->alpha) && std::isfinite(m->entropy) &&
+                          std::isfinite(m->policy_entropy) && std::isfinite(m->mean_q);
+  const bool contrastive_nan =
+      std::isnan(m->contrastive_loss) && std::isnan(m->contrastive_accuracy);
+  const bool contrastive_finite =
+      std::isfinite(m->contrastive_loss) && std::isfinite(m->contrastive_accuracy);
+  bool ok = false;
+  if (m->phase == "waiting_for_demos") {
+    ok = sac_nan && contrastive_nan && m->updates == 0;
+  } else if (m->phase == "pretraining") {
+    ok = sac_nan && contrastive_finite && m->updates == 0;
+  } else if (m->phase == "training") {
+    ok = sac_finite && contrastive_nan && m->updates > 0 && std::isfinite(m->updates_per_second);
+  }
+  std::lock_guard<std::mutex> lock(g_stats.mutex);
+  g_stats.training += m->phase == "training" ? 1 : 0;
+  if (!ok && g_stats.first_violation.empty()) {
+    std::ostringstream s;
+    s << "phase '" << m->phase << "', updates " << m->updates << ", critic_loss " << m->critic_loss
+      << ", alpha " << m->alpha << ", policy_entropy " << m->policy_entropy << ", contrastive_loss "
+      << m->contrastive_loss;
+    g_stats.first_violation = s.str();
   }
 }
 
@@ -51,6 +98,7 @@ TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
   ros::NodeHandle nh;
   ros::Subscriber policy = nh.subscribe("learner/policy", 1, onPolicy);
   ros::Subscriber episodes = nh.subscribe("actor/episode", 100, onEpisode);
+  ros::Subscriber stats_sub = nh.subscribe("learner/stats", 100, onStats);
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(200);
   // Version 1 is the pre-trained policy; version 2 comes after 20 SAC updates.
   while ((g_evaluations_with_policy < 1 || g_training_episodes < 2 || g_policy_version < 2) &&
@@ -74,6 +122,11 @@ TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
   EXPECT_GE(csvRows(run_dir + "/evals.csv", "after_episode,successes"), 1);
   EXPECT_GE(csvRows(run_dir + "/train.csv", "updates,critic_loss"), 1);
   EXPECT_GE(csvRows(run_dir + "/pretrain.csv", "iteration,loss"), 1);
+
+  // learner/stats: SAC metrics while training, and no phase's rule broken.
+  std::lock_guard<std::mutex> lock(g_stats.mutex);
+  EXPECT_GE(g_stats.training, 1) << "no learner/stats message of the training phase";
+  EXPECT_EQ(g_stats.first_violation, "") << "a learner/stats message broke its phase's rule";
 }
 
 }  // namespace
