@@ -79,6 +79,15 @@ updates=$(field updates)
 [[ $final =~ ^[0-9]+$ ]] || die "$run/summary.yaml: final_episodes '$final' is not a whole number"
 [[ $updates =~ ^[0-9]+$ ]] || die "$run/summary.yaml: updates '$updates' is not a whole number"
 [ "$final" -ge 1 ] || die "$run/summary.yaml: the run has no final evaluation (final_episodes 0)"
+# The scene revision the run was measured on (summaries before revision 3 do
+# not name it) against the one coder_sim_view replays.
+run_revision=$(field sim_revision)
+here_revision=$(sed -n 's/^inline constexpr int kSceneRevision = \([0-9]*\);/\1/p' \
+  "$root/include/coder/sim/xarm_sim.h")
+if [ "${run_revision:-2}" != "$here_revision" ]; then
+  echo "trace_final_eval.sh: warning: $run ran on simulator revision ${run_revision:-2 or earlier}," \
+    "this checkout's is ${here_revision:-unknown}: the replays need not match its log" >&2
+fi
 count=${limit:-$final}
 [ "$count" -le "$final" ] || die "--episodes $count: the run's final evaluation has only $final scenes"
 
@@ -116,6 +125,7 @@ done
 echo "$task seed $seed: $successes of $count scenes succeeded; traces in $out"
 if [ "$mismatches" -gt 0 ]; then
   echo "trace_final_eval.sh: $mismatches of $count returns differ from the run's; was it trained" \
-    "with another --config, or another precision (summary.yaml) than the config gives here?" >&2
+    "with another --config, another precision (summary.yaml) than the config gives here, or on" \
+    "another simulator revision?" >&2
   exit 1
 fi

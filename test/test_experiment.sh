@@ -70,6 +70,7 @@ for method in coder rad bc; do
   done
   grep -q "^final_episodes: 2$" "$dir/summary.yaml" || fail "$method: no final evaluation of 2"
   grep -q "^threads: [0-9]" "$dir/summary.yaml" || fail "$method: no thread count in summary.yaml"
+  grep -q "^sim_revision: [1-9]" "$dir/summary.yaml" || fail "$method: no sim_revision in summary.yaml"
   grep -q "final evaluation" "$dir.log" || fail "$method: no final evaluation line"
   echo "ok: $method run"
 done

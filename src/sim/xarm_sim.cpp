@@ -48,8 +48,17 @@ std::string buildScene(const SimConfig& c, const UrdfMjcf& robot, const Task& ta
     << "  <worldbody>\n"
     << "    <light directional=\"true\" pos=\"0.3 0.3 1.5\" dir=\"-0.2 -0.2 -1\" "
     << "diffuse=\"0.45 0.45 0.45\" specular=\"0 0 0\" castshadow=\""
-    << (c.shadows ? "true" : "false") << "\"/>\n"
-    << "    <geom name=\"table\" type=\"box\" pos=\"0.3 0 -0.02\" size=\"0.55 0.6 0.02\" "
+    << (c.shadows ? "true" : "false")
+    << "\"/>\n"
+    // The table is drawn as a 4 cm slab but collides as the plane of its top
+    // (unbounded; nothing reaches the slab's edges, 30 cm beyond the tray):
+    // MuJoCo 2.2's box-box collider, given a box resting flat on another at
+    // near-zero penetration and turned about the vertical, now and then
+    // returns a phantom contact as deep as the box is wide, and the block
+    // left lying on the table flew off at several m/s.
+    << "    <geom name=\"table_top\" type=\"box\" pos=\"0.3 0 -0.02\" size=\"0.55 0.6 0.02\" "
+    << "contype=\"0\" conaffinity=\"0\" rgba=\"0.45 0.42 0.4 1\"/>\n"
+    << "    <geom name=\"table\" type=\"plane\" pos=\"0.3 0 0\" size=\"0.55 0.6 0.05\" group=\"3\" "
     << kRigidContact << " rgba=\"0.45 0.42 0.4 1\"/>\n"
     << "    <geom name=\"tray\" type=\"box\" pos=\"" << tray_x << " " << tray_y
     << " 0.001\" size=\"" << half_x << " " << half_y

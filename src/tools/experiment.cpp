@@ -43,6 +43,7 @@
 #include "coder/learning/torch_runtime.h"
 #include "coder/replay/replay_buffer.h"
 #include "coder/sim/sim_env.h"
+#include "coder/sim/xarm_sim.h"
 
 namespace {
 
@@ -483,7 +484,8 @@ int main(int argc, char** argv) {
     loop.run(&state);
     if (!was_finished) {
       std::ofstream summary(args.run_dir + "/summary.yaml");
-      summary << "task: " << args.task << "\nmethod: " << args.method << "\ndemos: " << args.demos
+      summary << "task: " << args.task << "\nsim_revision: " << coder::sim::kSceneRevision
+              << "\nmethod: " << args.method << "\ndemos: " << args.demos
               << "\npretrain: " << (options.pretrain ? "true" : "false")
               << "\naugmentation: " << (args.augment ? "true" : "false")
               << "\nprecision: " << config.precision

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <utility>
 
 #include "coder/core/error.h"
@@ -160,6 +161,54 @@ TEST(XarmSim, PressingOnTheBlockDoesNotPushItIntoTheTable) {
         << "gripper " << gripper << ": the block's centre went from " << block[2] << " m down to "
         << lowest << " m (TCP at " << sim->arm().tcp[2] << " m)";
   }
+}
+
+// A block left lying on the table, turned about the vertical, stays where it
+// lies. With the table a box, MuJoCo 2.2's box-box collider now and then gave
+// such a block (resting at near-zero penetration on the rigid table) a
+// phantom contact as deep as a box is wide, and it flew off at several m/s:
+// 12 of these 200 poses (one 52 m up), and a block a policy had pushed aside
+// in a final evaluation of move.
+TEST(XarmSim, ABlockLyingTurnedOnTheTableStaysThere) {
+  auto sim = XarmSim::fromPackage(kRoot, "move", false);
+  const mjModel* m = sim->mujoco().model();
+  // The test places the block by hand, as a push would have left it.
+  mjData* d = const_cast<mjData*>(sim->mujoco().data());
+  const int block = mj_name2id(m, mjOBJ_BODY, "block");
+  ASSERT_GE(block, 0);
+  const int qpos = m->jnt_qposadr[m->body_jntadr[block]];
+  const int qvel = m->jnt_dofadr[m->body_jntadr[block]];
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(0.25, 0.6), uy(-0.2, 0.2), uyaw(-M_PI, M_PI),
+      utilt(-0.005, 0.005);
+  int flown = 0;
+  std::string first;
+  for (int p = 0; p < 200; ++p) {
+    sim->reset(static_cast<std::uint64_t>(p));
+    const double x = ux(rng), y = uy(rng), yaw = uyaw(rng);
+    std::array<double, 4> q{std::cos(yaw / 2), utilt(rng), utilt(rng), std::sin(yaw / 2)};
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    const std::array<double, 7> pose{x,           y,           0.0205,     q[0] / norm,
+                                     q[1] / norm, q[2] / norm, q[3] / norm};
+    std::copy(pose.begin(), pose.end(), d->qpos + qpos);
+    std::fill(d->qvel + qvel, d->qvel + qvel + 6, 0.0);
+    mj_forward(m, d);
+    double highest = 0.0;
+    for (int i = 0; i < 25; ++i) {  // 1 s with the arm parked above
+      sim->step(core::Action{0, 0, 0, 1});
+      highest = std::max(highest, d->xpos[3 * block + 2]);
+    }
+    const double moved = std::hypot(d->xpos[3 * block] - x, d->xpos[3 * block + 1] - y);
+    if (highest > 0.045 || moved > 0.01) {
+      if (flown++ == 0) {
+        first = "pose " + std::to_string(p) + " (x " + std::to_string(x) + ", y " +
+                std::to_string(y) + ", yaw " + std::to_string(yaw) + "): up to " +
+                std::to_string(highest) + " m, " + std::to_string(moved) + " m away";
+      }
+    }
+  }
+  EXPECT_EQ(flown, 0) << "blocks left lying turned on the table moved by themselves; first: "
+                      << first;
 }
 
 TEST(XarmSim, BadActionsAreRejectedWithoutChangingState) {

@@ -25,6 +25,13 @@ struct SimStep {
   bool timeout = false;   ///< done because of the episode length
 };
 
+/// Revision of the simulated scene, written into coder_experiment's
+/// summary.yaml so that results name the physics they were measured on:
+/// 1 the first scene; 2 rigid table and block contacts (2026-12-16); 3 the
+/// table colliding as the plane of its top (2026-12-18; renders unchanged).
+/// Raise it with every change that alters what an episode does.
+inline constexpr int kSceneRevision = 3;
+
 /// The MuJoCo xArm 6 with its gripper, the tray and one task's objects, two
 /// rendered cameras and the task's scripted expert. The TCP follows a mocap
 /// target (fixed downward orientation) that each action moves by up to
