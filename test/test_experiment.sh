@@ -3,7 +3,8 @@
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after a checkpoint resumes without repeating its
 # demonstrations or pre-training, or logging an episode twice; a finished run
-# extends to more episodes; bad --precision / --updates-per-step values and
+# extends to more episodes, and one started on another simulator revision is
+# not trained on; bad --precision / --updates-per-step values and
 # malformed options are refused (both tools); coder_sim_view replays a run's
 # checkpoint and traces it step by step; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
@@ -193,6 +194,28 @@ for again in "coder --episodes 3:$dir" "coder --episodes 2:$dir" "bc --episodes 
     fail "--method ${again%%:*} on a finished run did not leave it: $out"
 done
 echo "ok: a finished run extends to more episodes"
+
+# A run trains on one simulator revision: it records its own when it starts,
+# and a run started on another (or before revisions were recorded) is not
+# trained on, its logs untouched; finished, it can still be asked about.
+revision=$(sed -n 's/^sim_revision: //p' "$scratch/coder/summary.yaml")
+[ "$(cat "$scratch/coder/sim_revision.txt")" = "$revision" ] ||
+  fail "revision: sim_revision.txt '$(cat "$scratch/coder/sim_revision.txt")', summary.yaml '$revision'"
+for case in missing:"started before simulator revisions were recorded" \
+  older:"it was started on simulator revision $((revision - 1)), this coder_experiment simulates revision $revision"; do
+  dir=$scratch/revision_${case%%:*}
+  cp -r "$scratch/coder" "$dir"
+  if [ "${case%%:*}" = missing ]; then rm "$dir/sim_revision.txt"; else echo $((revision - 1)) > "$dir/sim_revision.txt"; fi
+  cp "$dir/episodes.csv" "$dir.episodes.before"
+  if out=$("$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" 2>&1); then
+    fail "revision ${case%%:*}: trained on: $out"
+  fi
+  grep -qF "${case#*:}" <<<"$out" || fail "revision ${case%%:*}: no clear error: $out"
+  cmp -s "$dir/episodes.csv" "$dir.episodes.before" || fail "revision ${case%%:*}: episodes.csv changed"
+  out=$("$exe" "${common[@]}" --method coder --episodes 2 --run-dir "$dir" 2>&1) ||
+    fail "revision ${case%%:*}: a finished run's look-up failed: $out"
+done
+echo "ok: runs stay on the simulator revision they started on"
 
 # coder_sim_view acts with a run's checkpoint and draws what the cameras saw.
 view=$(dirname "$exe")/coder_sim_view

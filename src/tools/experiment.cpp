@@ -389,6 +389,40 @@ class RunObserver : public coder::core::LoopObserver {
   int final_episodes_ = 0;
 };
 
+// A run trains on one simulator scene revision from start to end: its
+// sim_revision.txt, written when it starts, must name this build's revision
+// before it trains on. A run directory without the file was started before
+// revisions were recorded (revision 2 or earlier). `started`: the run has a
+// checkpoint to go on from; `training`: it would play episodes now.
+void checkSceneRevision(const std::string& run_dir, bool started, bool training) {
+  const std::string path = run_dir + "/sim_revision.txt";
+  const int here = coder::sim::kSceneRevision;
+  if (!started) {
+    coder::core::AtomicFile::write(path, std::to_string(here) + "\n");
+    return;
+  }
+  if (!training) {
+    return;
+  }
+  const std::string advice = ", this coder_experiment simulates revision " + std::to_string(here) +
+                             "; finish it with the build it started with, or give a new --run-dir";
+  std::ifstream in(path);
+  if (!in.good()) {
+    throw coder::Error("resuming " + run_dir +
+                       ": it was started before simulator revisions were recorded (revision 2 "
+                       "or earlier; no sim_revision.txt)" +
+                       advice);
+  }
+  int theirs = -1;
+  if (!(in >> theirs) || theirs < 1) {
+    throw coder::Error(path + ": not a simulator revision (a whole number >= 1)");
+  }
+  if (theirs != here) {
+    throw coder::Error("resuming " + run_dir + ": it was started on simulator revision " +
+                       std::to_string(theirs) + advice);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -455,7 +489,6 @@ int main(int argc, char** argv) {
       std::printf("resuming %s: episode %d, %lld updates, %llu transitions in the replay\n",
                   args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
                   static_cast<unsigned long long>(buffer.size()));
-      dropRowsAfterCheckpoint(args.run_dir, state_text);
       if (state.finished && args.method != "bc" && args.episodes > state.episode) {
         std::printf(
             "extending %s: it finished after %d training episodes; training on to %d, then a "
@@ -463,6 +496,10 @@ int main(int argc, char** argv) {
             args.run_dir.c_str(), state.episode, args.episodes);
         state.finished = false;
       }
+      checkSceneRevision(args.run_dir, true, !state.finished);
+      dropRowsAfterCheckpoint(args.run_dir, state_text);
+    } else {
+      checkSceneRevision(args.run_dir, false, true);
     }
     {
       std::ofstream cmd(args.run_dir + "/command.txt", std::ios::app);
