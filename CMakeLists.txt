@@ -57,6 +57,7 @@ add_library(coder_core
   src/core/env.cpp
   src/core/episode_runner.cpp
   src/core/memory_tuning.cpp
+  src/core/metrics.cpp
   src/core/training_loop.cpp
   src/core/transition.cpp
   src/core/update_schedule.cpp

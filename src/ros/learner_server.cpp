@@ -236,9 +236,7 @@ void LearnerServer::run() {
         s.updates_per_second =
             static_cast<float>((n - updates_at_report) / (now - last_report).toSec());
         stats_pub_.publish(s);
-        train_csv_->row() << n << "," << s.critic_loss << "," << s.actor_loss << "," << s.alpha
-                          << "," << s.entropy << "," << s.mean_q << "," << metric(latest, "bc_loss")
-                          << "," << (now - started_).toSec() << "," << s.policy_entropy << "\n";
+        train_csv_->row() << core::trainLogRow(n, latest, (now - started_).toSec());
         train_csv_->flush();
         last_report = now;
         updates_at_report = n;

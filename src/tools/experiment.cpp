@@ -348,11 +348,7 @@ class RunObserver : public coder::core::LoopObserver {
       std::ofstream(args_.run_dir + "/warnings.log", std::ios::app) << line;
     }
     if (updates % 50 == 0) {
-      logs_[kTrainLog].row() << updates << "," << metric(m, "critic_loss") << ","
-                             << metric(m, "actor_loss") << "," << metric(m, "alpha") << ","
-                             << metric(m, "entropy") << "," << metric(m, "mean_q") << ","
-                             << metric(m, "bc_loss") << "," << elapsed() << ","
-                             << metric(m, "policy_entropy") << "\n";
+      logs_[kTrainLog].row() << coder::core::trainLogRow(updates, m, elapsed());
       logs_[kTrainLog].flush();
     }
   }

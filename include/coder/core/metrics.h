@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -15,6 +16,11 @@ using Metrics = std::map<std::string, double>;
 /// the end (CsvLog gives an older log "nan" in them).
 constexpr const char* kTrainLogColumns =
     "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy";
+
+/// One train.csv row in kTrainLogColumns' order, newline included: `updates`,
+/// the metrics of the latest update (nan for one `metrics` lacks) and
+/// `elapsed` [s].
+std::string trainLogRow(std::int64_t updates, const Metrics& metrics, double elapsed);
 
 }  // namespace core
 }  // namespace coder
