@@ -47,8 +47,7 @@ coder::TrainingStats trainingStats(const std::string& phase, std::uint64_t updat
                        "' is not waiting_for_demos, pretraining or training");
   }
   const auto take = [&](bool measured, const char* key) {
-    const auto it = metrics.find(key);
-    return measured && it != metrics.end() ? static_cast<float>(it->second) : NAN;
+    return measured ? static_cast<float>(core::metric(metrics, key)) : NAN;
   };
   coder::TrainingStats s;
   s.header.stamp = ros::Time::now();

@@ -21,15 +21,6 @@
 namespace coder {
 namespace bridge {
 
-namespace {
-
-float metric(const core::Metrics& m, const char* key) {
-  const auto it = m.find(key);
-  return it == m.end() ? NAN : static_cast<float>(it->second);
-}
-
-}  // namespace
-
 LearnerServer::LearnerServer(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_(nh) {
   std::string config_path;
   private_nh.param<std::string>("config", config_path,
@@ -219,7 +210,7 @@ void LearnerServer::run() {
         latest[kv.first] = kv.second;
       }
       const std::int64_t n = agent_->updates();
-      const std::string warning = critic_watch.add(n, metric(latest, "critic_loss"));
+      const std::string warning = critic_watch.add(n, core::metric(latest, "critic_loss"));
       if (!warning.empty()) {
         ROS_WARN_STREAM("learner: " << warning);
       }

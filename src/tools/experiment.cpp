@@ -259,11 +259,6 @@ void dropRowsAfterCheckpoint(const std::string& run_dir, const std::string& stat
   }
 }
 
-double metric(const Metrics& m, const char* key) {
-  const auto it = m.find(key);
-  return it == m.end() ? NAN : it->second;
-}
-
 class RunObserver : public coder::core::LoopObserver {
  public:
   RunObserver(const Args& args, const coder::core::SacConfig& sac, coder::learning::SacAgent* agent,
@@ -321,8 +316,8 @@ class RunObserver : public coder::core::LoopObserver {
   }
 
   void onPretrain(int iteration, int total, const Metrics& m) override {
-    loss_sum_ += metric(m, "contrastive_loss");
-    acc_sum_ += metric(m, "contrastive_accuracy");
+    loss_sum_ += coder::core::metric(m, "contrastive_loss");
+    acc_sum_ += coder::core::metric(m, "contrastive_accuracy");
     if (++count_ == 20 || iteration == total) {
       logs_[kPretrainLog].row() << iteration << "," << loss_sum_ / count_ << ","
                                 << acc_sum_ / count_ << "," << elapsed() << "\n";
@@ -338,7 +333,7 @@ class RunObserver : public coder::core::LoopObserver {
   }
 
   void onUpdate(std::int64_t updates, const Metrics& m) override {
-    const std::string warning = critic_watch_.add(updates, metric(m, "critic_loss"));
+    const std::string warning = critic_watch_.add(updates, coder::core::metric(m, "critic_loss"));
     if (!warning.empty()) {
       char line[600];
       std::snprintf(line, sizeof(line), "[%7.0f s] warning: %s\n", elapsed(), warning.c_str());

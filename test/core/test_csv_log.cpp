@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -130,6 +132,14 @@ std::vector<std::string> fields(const std::string& line) {
     out.push_back(f);
   }
   return out;
+}
+
+TEST(Metric, IsTheValueOfItsKeyOrNanWhenTheMetricsLackIt) {
+  const Metrics m{{"critic_loss", 0.5}, {"alpha", 0}};
+  EXPECT_EQ(metric(m, "critic_loss"), 0.5);
+  EXPECT_EQ(metric(m, "alpha"), 0.0);
+  EXPECT_TRUE(std::isnan(metric(m, "actor_loss")));
+  EXPECT_TRUE(std::isnan(metric(Metrics{}, "critic_loss")));
 }
 
 // train.csv rows, as the learner node and coder_experiment both write them:

@@ -10,6 +10,10 @@ namespace core {
 /// Named scalars an update or an episode reports for the caller to log.
 using Metrics = std::map<std::string, double>;
 
+/// The value of `key` in `metrics`, or NaN when the metrics lack it (a
+/// phase that does not measure it, or an update that did not report it).
+double metric(const Metrics& metrics, const char* key);
+
 /// The columns of train.csv, which the learner node and coder_experiment both
 /// write, one row per few SAC updates: the update count, those updates'
 /// metrics, the seconds since the run started, and columns added later at
@@ -17,9 +21,9 @@ using Metrics = std::map<std::string, double>;
 constexpr const char* kTrainLogColumns =
     "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy";
 
-/// One train.csv row in kTrainLogColumns' order, newline included: `updates`,
-/// the metrics of the latest update (nan for one `metrics` lacks) and
-/// `elapsed` [s].
+/// One train.csv row, newline included: each of kTrainLogColumns in its
+/// order, `updates` and `elapsed` [s] from the arguments, every other column
+/// the metric of that name (nan where `metrics` lacks it).
 std::string trainLogRow(std::int64_t updates, const Metrics& metrics, double elapsed);
 
 }  // namespace core
