@@ -196,16 +196,22 @@ done
 echo "ok: a finished run extends to more episodes"
 
 # A run trains on one simulator revision: it records its own when it starts,
-# and a run started on another (or before revisions were recorded) is not
-# trained on, its logs untouched; finished, it can still be asked about.
+# and a run started on another (or before revisions were recorded, or whose
+# record is not a revision) is not trained on, its logs untouched; finished,
+# it can still be asked about.
 revision=$(sed -n 's/^sim_revision: //p' "$scratch/coder/summary.yaml")
 [ "$(cat "$scratch/coder/sim_revision.txt")" = "$revision" ] ||
   fail "revision: sim_revision.txt '$(cat "$scratch/coder/sim_revision.txt")', summary.yaml '$revision'"
 for case in missing:"started before simulator revisions were recorded" \
-  older:"it was started on simulator revision $((revision - 1)), this coder_experiment simulates revision $revision"; do
+  older:"it was started on simulator revision $((revision - 1)), this coder_experiment simulates revision $revision" \
+  malformed:"revision_malformed/sim_revision.txt: not a simulator revision (a whole number >= 1)"; do
   dir=$scratch/revision_${case%%:*}
   cp -r "$scratch/coder" "$dir"
-  if [ "${case%%:*}" = missing ]; then rm "$dir/sim_revision.txt"; else echo $((revision - 1)) > "$dir/sim_revision.txt"; fi
+  case ${case%%:*} in
+    missing) rm "$dir/sim_revision.txt" ;;
+    older) echo $((revision - 1)) > "$dir/sim_revision.txt" ;;
+    malformed) echo three > "$dir/sim_revision.txt" ;;
+  esac
   cp "$dir/episodes.csv" "$dir.episodes.before"
   if out=$("$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" 2>&1); then
     fail "revision ${case%%:*}: trained on: $out"

@@ -380,21 +380,20 @@ class RunObserver : public coder::core::LoopObserver {
   int final_episodes_ = 0;
 };
 
-// A run trains on one simulator scene revision from start to end: its
-// sim_revision.txt, written when it starts, must name this build's revision
-// before it trains on. A run directory without the file was started before
-// revisions were recorded (revision 2 or earlier). `started`: the run has a
-// checkpoint to go on from; `training`: it would play episodes now.
-void checkSceneRevision(const std::string& run_dir, bool started, bool training) {
-  const std::string path = run_dir + "/sim_revision.txt";
+// A run trains on one simulator scene revision from start to end: a new run
+// records this build's revision in sim_revision.txt, and a resumed run that
+// will train on must name the same one there. A run directory without the
+// file was started before revisions were recorded (revision 2 or earlier).
+std::string sceneRevisionPath(const std::string& run_dir) { return run_dir + "/sim_revision.txt"; }
+
+void recordSceneRevision(const std::string& run_dir) {
+  coder::core::AtomicFile::write(sceneRevisionPath(run_dir),
+                                 std::to_string(coder::sim::kSceneRevision) + "\n");
+}
+
+void checkSceneRevision(const std::string& run_dir) {
+  const std::string path = sceneRevisionPath(run_dir);
   const int here = coder::sim::kSceneRevision;
-  if (!started) {
-    coder::core::AtomicFile::write(path, std::to_string(here) + "\n");
-    return;
-  }
-  if (!training) {
-    return;
-  }
   const std::string advice = ", this coder_experiment simulates revision " + std::to_string(here) +
                              "; finish it with the build it started with, or give a new --run-dir";
   std::ifstream in(path);
@@ -487,10 +486,12 @@ int main(int argc, char** argv) {
             args.run_dir.c_str(), state.episode, args.episodes);
         state.finished = false;
       }
-      checkSceneRevision(args.run_dir, true, !state.finished);
+      if (!state.finished) {
+        checkSceneRevision(args.run_dir);
+      }
       dropRowsAfterCheckpoint(args.run_dir, state_text);
     } else {
-      checkSceneRevision(args.run_dir, false, true);
+      recordSceneRevision(args.run_dir);
     }
     {
       std::ofstream cmd(args.run_dir + "/command.txt", std::ios::app);
