@@ -80,13 +80,16 @@ updates=$(field updates)
 [[ $updates =~ ^[0-9]+$ ]] || die "$run/summary.yaml: updates '$updates' is not a whole number"
 [ "$final" -ge 1 ] || die "$run/summary.yaml: the run has no final evaluation (final_episodes 0)"
 # The scene revision the run was measured on (summaries before revision 3 do
-# not name it) against the one coder_sim_view replays.
+# not name it) against the one coder_sim_view replays (as the scene its
+# libcoder_sim builds records it: LD_LIBRARY_PATH may name another build's).
 run_revision=$(field sim_revision)
-here_revision=$(sed -n 's/^inline constexpr int kSceneRevision = \([0-9]*\);/\1/p' \
-  "$root/include/coder/sim/xarm_sim.h")
+here_revision=$("$view" --sim-revision --task "$task" 2>&1) ||
+  die "coder_sim_view --sim-revision: $here_revision"
+here_revision=${here_revision#simulator revision }
+case $here_revision in 2\ or\ earlier*) here_revision=2 ;; esac
 if [ "${run_revision:-2}" != "$here_revision" ]; then
   echo "trace_final_eval.sh: warning: $run ran on simulator revision ${run_revision:-2 or earlier}," \
-    "this checkout's is ${here_revision:-unknown}: the replays need not match its log" >&2
+    "coder_sim_view replays revision $here_revision: the replays need not match its log" >&2
 fi
 count=${limit:-$final}
 [ "$count" -le "$final" ] || die "--episodes $count: the run's final evaluation has only $final scenes"

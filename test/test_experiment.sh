@@ -221,6 +221,12 @@ for case in missing:"started before simulator revisions were recorded" \
   out=$("$exe" "${common[@]}" --method coder --episodes 2 --run-dir "$dir" 2>&1) ||
     fail "revision ${case%%:*}: a finished run's look-up failed: $out"
 done
+# coder_sim_view tells the revision of the scene it simulates: the one the
+# runs record.
+out=$("$(dirname "$exe")/coder_sim_view" --sim-revision --task move 2>&1) ||
+  fail "sim_view --sim-revision: $out"
+[ "$out" = "simulator revision $revision" ] ||
+  fail "sim_view --sim-revision: '$out', the runs record revision $revision"
 echo "ok: runs stay on the simulator revision they started on"
 
 # coder_sim_view acts with a run's checkpoint and draws what the cameras saw.

@@ -39,6 +39,10 @@ std::string buildScene(const SimConfig& c, const UrdfMjcf& robot, const Task& ta
     << "numslices=\"16\" numstacks=\"2\" numquads=\"1\"/>\n"
     << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.3 0.3 0.3\" specular=\"0 0 0\"/>\n"
     << "  </visual>\n"
+    // The revision travels in the model, so that a tool linked against this
+    // library at run time can tell which scene it builds.
+    << "  <custom>\n    <numeric name=\"" << kSceneRevisionNumeric << "\" data=\"" << kSceneRevision
+    << "\"/>\n  </custom>\n"
     << "  <default>\n"
     << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" "
        "group=\"1\"/></default>\n"

@@ -48,7 +48,8 @@ const char* const kUsage =
     "                      [--policy expert|random|<policy.pt>]\n"
     "                      [--checkpoint <run>/checkpoint.pt [--config config/coder.yaml]]\n"
     "                      [--out sim_view] [--every 5] [--scale 3] [--root <package dir>]\n"
-    "                      [--trace <file.csv>]\n";
+    "                      [--trace <file.csv>]\n"
+    "       coder_sim_view --sim-revision [--task T] [--root <package dir>]\n";
 
 // Per-step state of an episode, for looking at what a policy did in numbers.
 class Trace {
@@ -149,6 +150,7 @@ int main(int argc, char** argv) {
   long long final_scene = -1;
   int every = 5;
   int scale = 3;
+  bool revision_only = false;
   const auto status = coder::core::readCommandLine(
       argc, argv, "coder_sim_view", kUsage, [&](coder::core::CommandLine& cl) {
         const std::string& key = cl.option();
@@ -178,12 +180,31 @@ int main(int argc, char** argv) {
           config_path = cl.value();
         } else if (key == "--trace") {
           trace_path = cl.value();
+        } else if (key == "--sim-revision") {
+          revision_only = true;
         } else {
           cl.unknown();
         }
       });
   if (status) {
     return *status;
+  }
+  if (revision_only) {
+    // The revision of the scene this program simulates, as the scene built
+    // by the libcoder_sim it runs with records it.
+    try {
+      const auto sim = coder::sim::XarmSim::fromPackage(root, task, false);
+      const int revision = coder::sim::sceneRevisionOf(sim->mujoco().model());
+      if (revision > 0) {
+        std::printf("simulator revision %d\n", revision);
+      } else {
+        std::printf("simulator revision 2 or earlier (the scene records none)\n");
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "coder_sim_view: %s\n", e.what());
+      return 1;
+    }
+    return 0;
   }
   if ((run_seed >= 0) != (final_scene >= 0) || (final_scene >= 0 && seed_given)) {
     std::fprintf(stderr,

@@ -226,6 +226,18 @@ TEST(XarmSim, BadActionsAreRejectedWithoutChangingState) {
   EXPECT_EQ(sim->stepsTaken(), steps);
 }
 
+// Every task's scene records the revision this library builds; a model that
+// records none (a scene of revision 2 or earlier) reads as 0.
+TEST(XarmSim, EachSceneRecordsItsRevision) {
+  for (const char* task : {"reach", "pickup", "move", "pull", "switch", "drawer"}) {
+    const auto sim = XarmSim::fromPackage(kRoot, task, false);
+    EXPECT_EQ(sceneRevisionOf(sim->mujoco().model()), kSceneRevision) << task;
+  }
+  const MujocoModel bare = MujocoModel::fromXmlString(
+      "<mujoco><worldbody><geom type=\"sphere\" size=\"0.1\"/></worldbody></mujoco>");
+  EXPECT_EQ(sceneRevisionOf(bare.model()), 0);
+}
+
 TEST(XarmSim, UnknownTaskListsTheValidOnes) {
   try {
     XarmSim::fromPackage(kRoot, "stack", false);

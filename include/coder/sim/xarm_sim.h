@@ -32,6 +32,23 @@ struct SimStep {
 /// Raise it with every change that alters what an episode does.
 inline constexpr int kSceneRevision = 3;
 
+/// The MJCF custom numeric in which a scene records its revision (from
+/// revision 3 on): kSceneRevision is compiled into each program, the scene
+/// into libcoder_sim, and a program run with another build's library
+/// simulates that library's scene. See sceneRevisionOf().
+inline constexpr const char* kSceneRevisionNumeric = "coder_scene_revision";
+
+/// The revision a scene records (kSceneRevisionNumeric), 0 for a model that
+/// records none (a scene of revision 2 or earlier). Inline on purpose: it
+/// asks the model, whichever libcoder_sim built it.
+inline int sceneRevisionOf(const mjModel* m) {
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, kSceneRevisionNumeric);
+  if (id < 0 || m->numeric_size[id] < 1) {
+    return 0;
+  }
+  return static_cast<int>(m->numeric_data[m->numeric_adr[id]]);
+}
+
 /// The MuJoCo xArm 6 with its gripper, the tray and one task's objects, two
 /// rendered cameras and the task's scripted expert. The TCP follows a mocap
 /// target (fixed downward orientation) that each action moves by up to
