@@ -1,7 +1,7 @@
 #include "coder/core/metrics.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -15,11 +15,14 @@ double metric(const Metrics& metrics, const char* key) {
 
 std::string trainLogRow(std::int64_t updates, const Metrics& metrics, double elapsed) {
   std::ostringstream row;
-  const char* column = kTrainLogColumns;
-  while (true) {
-    const std::size_t length = std::strcspn(column, ",");
-    const std::string name(column, length);
-    if (column != kTrainLogColumns) row << ",";
+  const std::string columns = kTrainLogColumns;
+  std::size_t start = 0;
+  while (start <= columns.size()) {
+    const std::size_t comma = std::min(columns.find(',', start), columns.size());
+    const std::string name = columns.substr(start, comma - start);
+    if (start > 0) {
+      row << ",";
+    }
     if (name == "updates") {
       row << updates;
     } else if (name == "elapsed") {
@@ -27,8 +30,7 @@ std::string trainLogRow(std::int64_t updates, const Metrics& metrics, double ela
     } else {
       row << metric(metrics, name.c_str());
     }
-    if (column[length] == '\0') break;
-    column += length + 1;
+    start = comma + 1;
   }
   row << "\n";
   return row.str();
