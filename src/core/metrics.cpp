@@ -1,6 +1,5 @@
 #include "coder/core/metrics.h"
 
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -15,12 +14,10 @@ double metric(const Metrics& metrics, const char* key) {
 
 std::string trainLogRow(std::int64_t updates, const Metrics& metrics, double elapsed) {
   std::ostringstream row;
-  const std::string columns = kTrainLogColumns;
-  std::size_t start = 0;
-  while (start <= columns.size()) {
-    const std::size_t comma = std::min(columns.find(',', start), columns.size());
-    const std::string name = columns.substr(start, comma - start);
-    if (start > 0) {
+  std::istringstream columns(kTrainLogColumns);
+  std::string name;
+  for (bool first = true; std::getline(columns, name, ','); first = false) {
+    if (!first) {
       row << ",";
     }
     if (name == "updates") {
@@ -30,7 +27,6 @@ std::string trainLogRow(std::int64_t updates, const Metrics& metrics, double ela
     } else {
       row << metric(metrics, name.c_str());
     }
-    start = comma + 1;
   }
   row << "\n";
   return row.str();
