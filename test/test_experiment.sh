@@ -41,6 +41,7 @@ refused "option --demo-fraction: 1.5 is outside [0, 1]" --demo-fraction 1.5
 refused "option --critic-lr: 'fast' is not a number" --critic-lr fast
 refused "option --critic-tau: 2 is outside" --critic-tau 2
 refused "option --actor-lr: 0 is outside" --actor-lr 0
+refused "option --critic-target-max: -1 is outside [0, 1e+12]" --critic-target-max -1
 refused "option --demos: '2x' is not a whole number" --demos 2x
 refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
 refused "option --seed needs a value" --task reach --seed
@@ -59,10 +60,11 @@ done
 
 for method in coder rad bc; do
   dir=$scratch/$method
-  # The CoDER run also overrides the critic's learning rate and target rate
-  # and the actor's learning rate.
+  # The CoDER run also overrides the critic's learning rate, target rate and
+  # target bound and the actor's learning rate.
   overrides=()
-  [ "$method" != coder ] || overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002)
+  [ "$method" != coder ] ||
+    overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50)
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
@@ -88,8 +90,10 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_lr: 0.001$" "$scratch/rad/summary.yaml" &&
   grep -q "^critic_tau: 0.01$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_lr: 0.0002$" "$scratch/coder/summary.yaml" &&
-  grep -q "^actor_lr: 0.001$" "$scratch/rad/summary.yaml" ||
-  fail "summary.yaml does not give the critic and actor rates in effect"
+  grep -q "^actor_lr: 0.001$" "$scratch/rad/summary.yaml" &&
+  grep -q "^critic_target_max: 50$" "$scratch/coder/summary.yaml" &&
+  grep -q "^critic_target_max: 0$" "$scratch/rad/summary.yaml" ||
+  fail "summary.yaml does not give the critic and actor settings in effect"
 # Without --run-dir a run is named after its task, method, demos, precision
 # and overrides, the overrides in a fixed order whatever the command line's
 # (published run directories carry these names).

@@ -89,6 +89,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("warmup_steps", &c.sac.warmup_steps, 0, 100000000);
   sac.read("critic_loss_alarm", &c.sac.critic_loss_alarm, 0.0, 1e12);
   sac.read("critic_loss_window", &c.sac.critic_loss_window, 1, 100000000);
+  sac.read("critic_target_max", &c.sac.critic_target_max, 0.0, 1e12);
 
   const YamlReader pre = reader.section("pretrain");
   pre.read("enabled", &c.pretrain.enabled);

@@ -298,6 +298,9 @@ Metrics SacAgent::update(const Batch& batch) {
         torch::min(m.target_q1->forward(z, next.pi), m.target_q2->forward(z, next.pi)) -
         m.alpha() * next.log_pi;
     target_q = reward + not_done * m.cfg.sac.discount * v;
+    if (m.cfg.sac.critic_target_max > 0.0) {
+      target_q = target_q.clamp_max(m.cfg.sac.critic_target_max);
+    }
   }
 
   // The conv features of obs are computed once: with gradients for the

@@ -4,7 +4,8 @@
 //   coder_experiment --task pickup --method coder --demos 10 --seed 0 --episodes 80
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
-//                    [--actor-lr 5e-4]  (each such override also names the default run dir)
+//                    [--actor-lr 5e-4] [--critic-target-max 100]
+//                    (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
 //                    [--config config/coder.yaml] [--checkpoint-every 5] [--threads 2]
@@ -74,6 +75,8 @@ const Override kOverrides[] = {
      [](coder::core::CoderConfig& c) -> double& { return c.sac.critic_tau; }},
     {"--actor-lr", "alr", 1e-7, 1.0,
      [](coder::core::CoderConfig& c) -> double& { return c.sac.actor_lr; }},
+    {"--critic-target-max", "qmax", 0.0, 1e12,
+     [](coder::core::CoderConfig& c) -> double& { return c.sac.critic_target_max; }},
 };
 constexpr std::size_t kOverrideCount = sizeof(kOverrides) / sizeof(kOverrides[0]);
 
@@ -100,7 +103,7 @@ const char* const kUsage =
     "usage: coder_experiment --task T --method coder|rad|bc [--demos N] [--seed S] "
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
-    "[--run-dir D] [--eval-every N] "
+    "[--critic-target-max X] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kOverrides for an option, or null.
@@ -522,9 +525,9 @@ int main(int argc, char** argv) {
               << "\ndemo_fraction: " << config.replay.demo_fraction
               << "\ncritic_lr: " << config.sac.critic_lr
               << "\ncritic_tau: " << config.sac.critic_tau << "\nactor_lr: " << config.sac.actor_lr
-              << "\nseed: " << args.seed << "\nthreads: " << config.threads
-              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
-              << "\nupdates: " << agent.updates()
+              << "\ncritic_target_max: " << config.sac.critic_target_max << "\nseed: " << args.seed
+              << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
+              << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode

@@ -409,6 +409,31 @@ TEST_F(SacAgentTest, NanInABatchIsRefusedAndWeightsStayUntouched) {
   EXPECT_EQ(agent.updates(), 0);
 }
 
+TEST_F(SacAgentTest, CriticTargetMaxBoundsWhatTheCriticLearns) {
+  // Every transition pays 1 and ends its episode, so the TD target is 1: the
+  // critic learns 1 without a bound and the bound where it is lower.
+  auto learned = [](double bound) {
+    core::CoderConfig c = tinyConfig(8);
+    c.sac.critic_target_max = bound;
+    SacAgent agent(c);
+    DotBandit task(32, 8);
+    for (int i = 0; i < 300; ++i) {
+      Batch b = task.batch(32);
+      b.rewards.assign(b.rewards.size(), 1.0F);
+      agent.update(b);
+    }
+    double mean = 0.0;
+    for (int i = 0; i < 10; ++i) {
+      const float dx = -0.9F + 0.2F * static_cast<float>(i);
+      mean += agent.criticValue(task.frame(i % 2 == 0), {dx, 0.0F, 0.0F, 0.0F}) / 10.0;
+    }
+    return mean;
+  };
+  EXPECT_NEAR(learned(0.0), 1.0, 0.15);
+  EXPECT_NEAR(learned(0.4), 0.4, 0.1);
+  EXPECT_NEAR(learned(5.0), 1.0, 0.15);  // a bound above every target changes nothing
+}
+
 TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {
   SacAgent agent(tinyConfig(8));
   DotBandit task(32, 19);

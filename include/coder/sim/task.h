@@ -30,7 +30,7 @@ struct ArmReadout {
 inline constexpr const char* kRigidContact = "solimp=\"0.99 0.999 0.001\" solref=\"0.004 1\"";
 
 /// One of the paper's tasks: its objects, randomisation, success detector and
-/// scripted expert. Success gives the sparse reward 1 and ends the episode.
+/// scripted expert. Each step in the success state pays the sparse reward 1.
 class Task {
  public:
   explicit Task(TaskConfig config) : config_(std::move(config)) {}
