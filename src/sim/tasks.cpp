@@ -33,7 +33,8 @@ core::Action toward(const ArmReadout& arm, const Vec3& target, float gripper) {
 }
 
 Vec3 bodyPosition(const mjData* d, int body) {
-  return {d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]};
+  const mjtNum* p = d->xpos + xyzOffset(body);
+  return {p[0], p[1], p[2]};
 }
 
 int requireBody(const mjModel* m, const char* name) {
@@ -196,8 +197,8 @@ class MoveTask : public Task {
       gx = uniform(rng, config().goal_x);
       gy = uniform(rng, config().goal_y);
     }
-    m->body_pos[3 * goal_] = gx;
-    m->body_pos[3 * goal_ + 1] = gy;
+    m->body_pos[xyzOffset(goal_)] = gx;
+    m->body_pos[xyzOffset(goal_) + 1] = gy;
     placeFree(m, d, block_, bx, by, kBlockHalf);
     script_.reset();
   }
@@ -299,7 +300,7 @@ class PullTask : public Task {
   double centre(const mjModel* m, const mjData* d) const {
     double x = 0.0;
     for (int b = root_; b <= last_; ++b) {
-      x += d->xipos[3 * b];
+      x += d->xipos[xyzOffset(b)];
     }
     (void)m;
     return x / (last_ - root_ + 1);
@@ -335,8 +336,8 @@ class SwitchTask : public Task {
     hinge_ = requireJoint(m, "switch_hinge");
   }
   void reset(mjModel* m, mjData* d, std::mt19937_64* rng) override {
-    m->body_pos[3 * base_] = uniform(rng, config().object_x);
-    m->body_pos[3 * base_ + 1] = uniform(rng, config().object_y);
+    m->body_pos[xyzOffset(base_)] = uniform(rng, config().object_x);
+    m->body_pos[xyzOffset(base_) + 1] = uniform(rng, config().object_y);
     d->qpos[m->jnt_qposadr[hinge_]] = 0.5;  // off: leaning away (+x)
     d->qvel[m->jnt_dofadr[hinge_]] = 0.0;
     phase_ = 0;
@@ -417,8 +418,8 @@ class DrawerTask : public Task {
     slide_ = requireJoint(m, "drawer_slide");
   }
   void reset(mjModel* m, mjData* d, std::mt19937_64* rng) override {
-    m->body_pos[3 * cabinet_] = uniform(rng, config().object_x);
-    m->body_pos[3 * cabinet_ + 1] = uniform(rng, config().object_y);
+    m->body_pos[xyzOffset(cabinet_)] = uniform(rng, config().object_x);
+    m->body_pos[xyzOffset(cabinet_) + 1] = uniform(rng, config().object_y);
     d->qpos[m->jnt_qposadr[slide_]] = 0.0;
     d->qvel[m->jnt_dofadr[slide_]] = 0.0;
     phase_ = 0;

@@ -160,7 +160,7 @@ void XarmSim::settleHome() {
   for (int i = 0; i < 6; ++i) {
     d->qpos[joint_qpos_[i]] = kHomeGuess[i];
   }
-  std::copy(config_.home.begin(), config_.home.end(), d->mocap_pos + 3 * mocap_);
+  std::copy(config_.home.begin(), config_.home.end(), d->mocap_pos + xyzOffset(mocap_));
   d->ctrl[gripper_actuator_] = config_.finger_open;
   model_->step(1500);
   home_qpos_.assign(d->qpos, d->qpos + m->nq);
@@ -177,7 +177,7 @@ void XarmSim::reset(std::uint64_t seed) {
     d->qpos[q] = home_qpos_[q];
   }
   target_ = config_.home;
-  std::copy(target_.begin(), target_.end(), d->mocap_pos + 3 * mocap_);
+  std::copy(target_.begin(), target_.end(), d->mocap_pos + xyzOffset(mocap_));
   d->ctrl[gripper_actuator_] = config_.finger_open;
   task_->reset(m, d, &rng_);
   mj_forward(m, d);
@@ -199,7 +199,7 @@ SimStep XarmSim::step(const core::Action& action) {
         std::clamp(target_[i] + config_.step_size * a[i], config_.box_min[i], config_.box_max[i]);
   }
   mjData* d = model_->data();
-  std::copy(target_.begin(), target_.end(), d->mocap_pos + 3 * mocap_);
+  std::copy(target_.begin(), target_.end(), d->mocap_pos + xyzOffset(mocap_));
   d->ctrl[gripper_actuator_] = 0.5 * (a[3] + 1.0) * config_.finger_open;
   model_->step(config_.substeps);
   ++steps_;
@@ -236,8 +236,8 @@ core::Action XarmSim::expertAction() {
 ArmReadout XarmSim::arm() const {
   const mjData* d = model_->data();
   ArmReadout r;
-  r.tcp = {d->site_xpos[3 * tcp_site_], d->site_xpos[3 * tcp_site_ + 1],
-           d->site_xpos[3 * tcp_site_ + 2]};
+  const mjtNum* tcp = d->site_xpos + xyzOffset(tcp_site_);
+  r.tcp = {tcp[0], tcp[1], tcp[2]};
   r.aperture = d->qpos[joint_qpos_[6]] + d->qpos[joint_qpos_[7]];
   r.step_size = config_.step_size;
   return r;

@@ -93,7 +93,8 @@ class Trace {
          << "," << goal[0] << "," << goal[1] << "," << goal[2];
     const mjData* d = sim.mujoco().data();
     for (int b : bodies_) {
-      out_ << "," << d->xpos[3 * b] << "," << d->xpos[3 * b + 1] << "," << d->xpos[3 * b + 2];
+      const mjtNum* p = d->xpos + coder::sim::xyzOffset(b);
+      out_ << "," << p[0] << "," << p[1] << "," << p[2];
     }
     out_ << "," << (success ? 1 : 0) << ",";
     if (action != nullptr) {
@@ -122,9 +123,9 @@ cv::Mat sideBySide(const std::vector<std::uint8_t>& obs, int side, int scale) {
     for (int y = 0; y < side; ++y) {
       for (int x = 0; x < side; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * side + x;
+        const std::size_t red = 3 * static_cast<std::size_t>(cam) * plane + i;
         out.at<cv::Vec3b>(y, cam * side + x) =
-            cv::Vec3b(obs[(3 * cam + 2) * plane + i], obs[(3 * cam + 1) * plane + i],
-                      obs[(3 * cam) * plane + i]);
+            cv::Vec3b(obs[red + 2 * plane], obs[red + plane], obs[red]);
       }
     }
   }

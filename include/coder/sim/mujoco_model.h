@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -15,6 +16,10 @@ class SimError : public Error {
  public:
   explicit SimError(const std::string& message) : Error(message) {}
 };
+
+/// Where entity `id`'s 3-vector starts in MuJoCo's flat xyz arrays (body_pos,
+/// xpos, xipos, site_xpos, mocap_pos), computed without int overflow.
+inline std::ptrdiff_t xyzOffset(int id) { return 3 * static_cast<std::ptrdiff_t>(id); }
 
 /// Makes MuJoCo's fatal errors throw SimError instead of printing and
 /// exiting the process. Idempotent; every MujocoModel calls it.

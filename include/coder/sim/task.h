@@ -33,7 +33,7 @@ inline constexpr const char* kRigidContact = "solimp=\"0.99 0.999 0.001\" solref
 /// scripted expert. Each step in the success state pays the sparse reward 1.
 class Task {
  public:
-  explicit Task(TaskConfig config) : config_(std::move(config)) {}
+  explicit Task(const TaskConfig& config) : config_(config) {}
   virtual ~Task() = default;
 
   virtual std::string name() const = 0;
