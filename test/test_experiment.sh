@@ -81,10 +81,12 @@ done
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
 [ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
 # train.csv gives both entropies; the squashed policy's is the lower.
-head -1 "$scratch/coder/train.csv" | grep -q ",entropy,.*,policy_entropy$" ||
-  fail "coder: train.csv has no policy_entropy column: $(head -1 "$scratch/coder/train.csv")"
+head -1 "$scratch/coder/train.csv" | grep -q ",entropy,.*,policy_entropy,max_target$" ||
+  fail "coder: train.csv lacks policy_entropy or max_target: $(head -1 "$scratch/coder/train.csv")"
 awk -F, 'NR > 1 && !($9 + 0 == $9 && $9 < $5) { bad = 1 } END { exit bad || NR < 2 }' \
   "$scratch/coder/train.csv" || fail "coder: policy_entropy not a number below entropy in train.csv"
+awk -F, 'NR > 1 && !($10 + 0 == $10) { bad = 1 } END { exit bad || NR < 2 }' \
+  "$scratch/coder/train.csv" || fail "coder: max_target not a number in train.csv"
 grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_tau: 0.02$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_lr: 0.001$" "$scratch/rad/summary.yaml" &&

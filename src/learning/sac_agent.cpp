@@ -290,6 +290,7 @@ Metrics SacAgent::update(const Batch& batch) {
           .to(m.device, torch::kFloat);
 
   torch::Tensor target_q;
+  double max_target = 0.0;
   {
     torch::NoGradGuard no_grad;
     const ActorOutput next = m.actor->forward(m.features(m.trunk, next_obs), true);
@@ -298,6 +299,7 @@ Metrics SacAgent::update(const Batch& batch) {
         torch::min(m.target_q1->forward(z, next.pi), m.target_q2->forward(z, next.pi)) -
         m.alpha() * next.log_pi;
     target_q = reward + not_done * m.cfg.sac.discount * v;
+    max_target = target_q.max().item<double>();
     if (m.cfg.sac.critic_target_max > 0.0) {
       target_q = target_q.clamp_max(m.cfg.sac.critic_target_max);
     }
@@ -369,6 +371,7 @@ Metrics SacAgent::update(const Batch& batch) {
   ++m.updates;
   metrics["critic_loss"] = critic_loss.item<double>();
   metrics["mean_q"] = current_q1.mean().item<double>();
+  metrics["max_target"] = max_target;
   metrics["alpha"] = m.alpha().item<double>();
   return metrics;
 }

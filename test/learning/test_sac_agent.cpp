@@ -420,7 +420,8 @@ TEST_F(SacAgentTest, CriticTargetMaxBoundsWhatTheCriticLearns) {
     for (int i = 0; i < 300; ++i) {
       Batch b = task.batch(32);
       b.rewards.assign(b.rewards.size(), 1.0F);
-      agent.update(b);
+      // The logged target is the one before the cap.
+      EXPECT_DOUBLE_EQ(agent.update(b).at("max_target"), 1.0);
     }
     double mean = 0.0;
     for (int i = 0; i < 10; ++i) {

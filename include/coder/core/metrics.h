@@ -19,7 +19,8 @@ double metric(const Metrics& metrics, const char* key);
 /// metrics, the seconds since the run started, and columns added later at
 /// the end (CsvLog gives an older log "nan" in them).
 constexpr const char* kTrainLogColumns =
-    "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy";
+    "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy,"
+    "max_target";
 
 /// One train.csv row, newline included: each of kTrainLogColumns in its
 /// order, `updates` and `elapsed` [s] from the arguments, every other column

@@ -44,7 +44,8 @@ class SacAgent : public core::Agent {
   double criticValue(const std::vector<std::uint8_t>& obs, const ActionArray& action);
 
   /// One SAC update (critic every call; actor, temperature and targets on
-  /// their schedule). Metrics: critic_loss, mean_q, and on actor steps
+  /// their schedule). Metrics: critic_loss, mean_q, max_target (the batch's
+  /// largest TD target before sac.critic_target_max caps it), and on actor steps
   /// actor_loss, alpha, alpha_loss, entropy (of the Gaussian before tanh) and
   /// policy_entropy (-E[log pi] of the squashed policy over the batch: what
   /// the temperature steers towards -|A|; below entropy in expectation).
