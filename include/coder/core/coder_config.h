@@ -54,9 +54,10 @@ struct SacConfig {
   int critic_loss_window = 1000;  ///< [updates]
   /// Upper bound on the critic's TD target (reward + discount * soft value of
   /// the next state), 0 = none. With a reward of at most 1 per step no return
-  /// exceeds 1 / (1 - discount), so a target above it is the critic's own
-  /// overestimate fed back; bounding it (as HER's clipped returns do) keeps one
-  /// such value from spreading through the bootstrap.
+  /// exceeds 1 / (1 - discount) (the entropy bonus adds alpha * entropy per
+  /// step, small once the policy is sharp), so a target far above it is the
+  /// critic's own overestimate fed back; bounding it (as HER's clipped returns
+  /// do) keeps one such value from spreading through the bootstrap.
   double critic_target_max = 0.0;
 
   /// Upper bound of updates_per_step in the file and every override of it.
