@@ -11,6 +11,7 @@ float32 alpha                # SAC temperature
 float32 entropy              # entropy of the actor's Gaussian before tanh [nats]
 float32 policy_entropy       # -E[log pi] of the squashed policy, what alpha steers to -|A| [nats]
 float32 mean_q               # mean Q of the sampled batch
+float32 max_target           # the batch's largest TD target before sac.critic_target_max clamps it
 float32 contrastive_loss     # InfoNCE loss
 float32 contrastive_accuracy # share of anchors whose positive scores highest [0, 1]
 float32 updates_per_second   # [1/s] measured over the last publication period

@@ -168,14 +168,17 @@ class LearnerStats : public ::testing::Test {
 
 // Every metric the learner can report, each a finite value.
 core::Metrics allMetrics() {
-  return {{"critic_loss", 0.5}, {"actor_loss", -3.0},      {"alpha", 0.08},
-          {"entropy", 4.2},     {"policy_entropy", 1.1},   {"mean_q", 12.0},
-          {"bc_loss", 0.2},     {"contrastive_loss", 2.5}, {"contrastive_accuracy", 0.4}};
+  return {{"critic_loss", 0.5},      {"actor_loss", -3.0},
+          {"alpha", 0.08},           {"entropy", 4.2},
+          {"policy_entropy", 1.1},   {"mean_q", 12.0},
+          {"max_target", 30.5},      {"bc_loss", 0.2},
+          {"contrastive_loss", 2.5}, {"contrastive_accuracy", 0.4}};
 }
 
 bool sacAllNan(const coder::TrainingStats& s) {
   return std::isnan(s.critic_loss) && std::isnan(s.actor_loss) && std::isnan(s.alpha) &&
-         std::isnan(s.entropy) && std::isnan(s.policy_entropy) && std::isnan(s.mean_q);
+         std::isnan(s.entropy) && std::isnan(s.policy_entropy) && std::isnan(s.mean_q) &&
+         std::isnan(s.max_target);
 }
 
 TEST_F(LearnerStats, WaitingForDemosReportsNoMetric) {
@@ -205,6 +208,7 @@ TEST_F(LearnerStats, TrainingReportsTheSacMetricsAndNaNForMissingOnes) {
   EXPECT_FLOAT_EQ(s.entropy, 4.2F);
   EXPECT_FLOAT_EQ(s.policy_entropy, 1.1F);
   EXPECT_FLOAT_EQ(s.mean_q, 12.0F);
+  EXPECT_FLOAT_EQ(s.max_target, 30.5F);
   EXPECT_TRUE(std::isnan(s.contrastive_loss));
   EXPECT_TRUE(std::isnan(s.contrastive_accuracy));
   core::Metrics partial = allMetrics();
