@@ -52,10 +52,12 @@ StatsSeen g_stats;
 void onStats(const coder::TrainingStats::ConstPtr& m) {
   const bool sac_nan = std::isnan(m->critic_loss) && std::isnan(m->actor_loss) &&
                        std::isnan(m->alpha) && std::isnan(m->entropy) &&
-                       std::isnan(m->policy_entropy) && std::isnan(m->mean_q);
+                       std::isnan(m->policy_entropy) && std::isnan(m->mean_q) &&
+                       std::isnan(m->max_target);
   const bool sac_finite = std::isfinite(m->critic_loss) && std::isfinite(m->actor_loss) &&
                           std::isfinite(m->alpha) && std::isfinite(m->entropy) &&
-                          std::isfinite(m->policy_entropy) && std::isfinite(m->mean_q);
+                          std::isfinite(m->policy_entropy) && std::isfinite(m->mean_q) &&
+                          std::isfinite(m->max_target);
   const bool contrastive_nan =
       std::isnan(m->contrastive_loss) && std::isnan(m->contrastive_accuracy);
   const bool contrastive_finite =
@@ -73,8 +75,8 @@ void onStats(const coder::TrainingStats::ConstPtr& m) {
   if (!ok && g_stats.first_violation.empty()) {
     std::ostringstream s;
     s << "phase '" << m->phase << "', updates " << m->updates << ", critic_loss " << m->critic_loss
-      << ", alpha " << m->alpha << ", policy_entropy " << m->policy_entropy << ", contrastive_loss "
-      << m->contrastive_loss;
+      << ", max_target " << m->max_target << ", alpha " << m->alpha << ", policy_entropy "
+      << m->policy_entropy << ", contrastive_loss " << m->contrastive_loss;
     g_stats.first_violation = s.str();
   }
 }
