@@ -52,7 +52,7 @@ sac:
                            # diverging critic (healthy runs stay below 5; docs/RESULTS.md); 0 = never
   critic_loss_window: 1000 # [updates]
   critic_target_max: 0     # cap on the critic's TD target, 0 = none; a reward of at most 1 per
-                           # step returns at most 1 / (1 - discount) = 100 (a probe: docs/RESULTS.md)
+                           # step returns at most 1 / (1 - discount) = 100 (never acted on move: docs/RESULTS.md)
 
 pretrain:
   enabled: true
