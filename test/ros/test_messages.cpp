@@ -21,6 +21,7 @@
 
 #include "coder/core/error.h"
 #include "coder/ros/conversions.h"
+#include "training_stats_fields.h"
 
 namespace coder {
 namespace {
@@ -175,18 +176,14 @@ core::Metrics allMetrics() {
           {"contrastive_loss", 2.5}, {"contrastive_accuracy", 0.4}};
 }
 
-bool sacAllNan(const coder::TrainingStats& s) {
-  return std::isnan(s.critic_loss) && std::isnan(s.actor_loss) && std::isnan(s.alpha) &&
-         std::isnan(s.entropy) && std::isnan(s.policy_entropy) && std::isnan(s.mean_q) &&
-         std::isnan(s.max_target);
-}
+using stats_fields::contrastiveAllNan;
+using stats_fields::sacAllNan;
 
 TEST_F(LearnerStats, WaitingForDemosReportsNoMetric) {
   const coder::TrainingStats s = bridge::trainingStats("waiting_for_demos", 0, 0, allMetrics());
   EXPECT_EQ(s.phase, "waiting_for_demos");
   EXPECT_TRUE(sacAllNan(s));
-  EXPECT_TRUE(std::isnan(s.contrastive_loss));
-  EXPECT_TRUE(std::isnan(s.contrastive_accuracy));
+  EXPECT_TRUE(contrastiveAllNan(s));
   EXPECT_TRUE(std::isnan(s.updates_per_second));
 }
 

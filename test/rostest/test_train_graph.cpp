@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 
+#include "../ros/training_stats_fields.h"
 #include "rostest_util.h"
 
 namespace {
@@ -50,18 +51,14 @@ struct StatsSeen {
 StatsSeen g_stats;
 
 void onStats(const coder::TrainingStats::ConstPtr& m) {
-  const bool sac_nan = std::isnan(m->critic_loss) && std::isnan(m->actor_loss) &&
-                       std::isnan(m->alpha) && std::isnan(m->entropy) &&
-                       std::isnan(m->policy_entropy) && std::isnan(m->mean_q) &&
-                       std::isnan(m->max_target);
-  const bool sac_finite = std::isfinite(m->critic_loss) && std::isfinite(m->actor_loss) &&
-                          std::isfinite(m->alpha) && std::isfinite(m->entropy) &&
-                          std::isfinite(m->policy_entropy) && std::isfinite(m->mean_q) &&
-                          std::isfinite(m->max_target);
-  const bool contrastive_nan =
-      std::isnan(m->contrastive_loss) && std::isnan(m->contrastive_accuracy);
-  const bool contrastive_finite =
-      std::isfinite(m->contrastive_loss) && std::isfinite(m->contrastive_accuracy);
+  using coder::stats_fields::contrastiveAllFinite;
+  using coder::stats_fields::contrastiveAllNan;
+  using coder::stats_fields::sacAllFinite;
+  using coder::stats_fields::sacAllNan;
+  const bool sac_nan = sacAllNan(*m);
+  const bool sac_finite = sacAllFinite(*m);
+  const bool contrastive_nan = contrastiveAllNan(*m);
+  const bool contrastive_finite = contrastiveAllFinite(*m);
   bool ok = false;
   if (m->phase == "waiting_for_demos") {
     ok = sac_nan && contrastive_nan && m->updates == 0;
