@@ -50,6 +50,7 @@ find_package(Threads REQUIRED)
 add_library(coder_core
   src/core/action.cpp
   src/core/atomic_file.cpp
+  src/core/best_policy.cpp
   src/core/coder_config.cpp
   src/core/command_line.cpp
   src/core/critic_watch.cpp
@@ -211,7 +212,7 @@ if(CATKIN_ENABLE_TESTING)
   coder_gtest(test_core test/core/test_action.cpp test/core/test_command_line.cpp
     test/core/test_yaml_reader.cpp
     test/core/test_coder_config.cpp test/core/test_training_loop.cpp test/core/test_csv_log.cpp
-    test/core/test_critic_watch.cpp)
+    test/core/test_critic_watch.cpp test/core/test_best_policy.cpp)
   target_link_libraries(test_core coder_core)
 
   coder_gtest(test_learning test/learning/test_torch_runtime.cpp

@@ -4,7 +4,8 @@
 # killed with SIGKILL after a checkpoint resumes without repeating its
 # demonstrations or pre-training, or logging an episode twice; a finished run
 # extends to more episodes, and one started on another simulator revision is
-# not trained on; bad --precision / --updates-per-step values and
+# not trained on; the periodic evaluations choose a best policy that the final
+# scenes then test; bad --precision / --updates-per-step values and
 # malformed options are refused (both tools); coder_sim_view replays a run's
 # checkpoint and traces it step by step; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
@@ -200,6 +201,57 @@ for again in "coder --episodes 3:$dir" "coder --episodes 2:$dir" "bc --episodes 
     fail "--method ${again%%:*} on a finished run did not leave it: $out"
 done
 echo "ok: a finished run extends to more episodes"
+
+# The best policy: the periodic evaluations after episodes 1 and 2 (the last
+# included) choose it, the later on a tie; it plays the final evaluation's
+# scenes too, its own unless it is the final policy.
+for m in coder rad; do
+  dir=$scratch/$m
+  [ "$(awk -F, '$5 == 0 { printf "%s ", $1 }' "$dir/evals.csv")" = "1 2 " ] ||
+    fail "$m: periodic evaluations after $(awk -F, '$5 == 0 { printf "%s ", $1 }' "$dir/evals.csv")"
+  best=$(sed -n 's/^best_policy_episode: //p' "$dir/summary.yaml")
+  best_final=$(sed -n 's/^best_policy_final_successes: //p' "$dir/summary.yaml")
+  final=$(sed -n 's/^final_successes: //p' "$dir/summary.yaml")
+  s1=$(awk -F, '$1 == 1 && $5 == 0 { print $2 }' "$dir/evals.csv")
+  s2=$(awk -F, '$1 == 2 && $5 == 0 { print $2 }' "$dir/evals.csv")
+  expected=2; [ "$s1" -le "$s2" ] || expected=1
+  [ "$best" = "$expected" ] || fail "$m: best policy after episode $best; evaluations $s1, $s2"
+  grep -qx "episode $best" "$dir/best_policy.txt" && [ -s "$dir/best_checkpoint.pt" ] ||
+    fail "$m: best_policy.txt or best_checkpoint.pt missing or wrong"
+  rows=$(grep -c '^eval,' "$dir/best_episodes.csv" || true)
+  if [ "$best" = 2 ]; then
+    [ "$best_final" = "$final" ] && [ "$rows" = 0 ] ||
+      fail "$m: the final policy is the best, yet best_policy_final_successes $best_final, $rows rows"
+    grep -q "^best policy: after 2 episodes ($s2/1 in the periodic evaluations), $final/2 final" \
+      "$dir.log" || fail "$m: no best-policy line: $(tail -3 "$dir.log")"
+  else
+    [ "$rows" = 2 ] && [ "$best_final" = "$(grep -c '^eval,[01],1,' "$dir/best_episodes.csv")" ] ||
+      fail "$m: best policy's evaluation: $best_final successes, $rows rows"
+  fi
+done
+grep -q "^best_policy_episode: -1$" "$scratch/bc/summary.yaml" &&
+  grep -q "^best_policy_final_successes: -1$" "$scratch/bc/summary.yaml" ||
+  fail "bc: summary.yaml gives a best policy"
+# A record that names another update than best_checkpoint.pt holds is not
+# evaluated (no periodic evaluations on the way to 3 replace it), and a
+# malformed record is refused, naming the file and line.
+dir=$scratch/best_mismatch
+cp -r "$scratch/coder" "$dir"
+printf 'episode 1\nupdates 999999\nsuccesses 1\nepisodes 1\n' > "$dir/best_policy.txt"
+"$exe" "${common[@]}" --method coder --episodes 3 --eval-every 0 --run-dir "$dir" > "$dir.log" 2>&1 ||
+  { cat "$dir.log"; fail "best mismatch: run exited non-zero"; }
+grep -qF "best_checkpoint.pt holds the policy of update" "$dir.log" &&
+  grep -qF "but best_policy.txt names update 999999" "$dir.log" &&
+  grep -q "^best_policy_final_successes: -1$" "$dir/summary.yaml" ||
+  fail "best mismatch: $(cat "$dir.log")"
+dir=$scratch/best_bad
+cp -r "$scratch/coder" "$dir"
+echo "episode one" > "$dir/best_policy.txt"
+status=0
+out=$("$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" 2>&1) || status=$?
+[ "$status" -eq 1 ] && grep -qF "$dir/best_policy.txt: line 1 is not '<key> <whole number>'" <<<"$out" ||
+  fail "malformed best_policy.txt: status $status: $out"
+echo "ok: the best policy is chosen by the periodic evaluations and tested on the final scenes"
 
 # A run trains on one simulator revision: it records its own when it starts,
 # and a run started on another (or before revisions were recorded, or whose
@@ -498,4 +550,4 @@ out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "
 [ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
   fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
-echo "12 passed, 0 failed"
+echo "13 passed, 0 failed"

@@ -245,8 +245,10 @@ void TrainingLoop::trainOnline(LoopState* state) {
     state->update_credit = schedule.credit();
     ++state->episode;
     observer_->onEpisode("train", state->episode, outcome, *state, agent_->updates());
+    // The last episode is evaluated on these scenes too, so that the final
+    // policy can be set against the earlier ones (BestPolicy).
     if (options_.eval_every > 0 && state->episode % options_.eval_every == 0 &&
-        state->episode < options_.episodes) {
+        state->episode <= options_.episodes) {
       evaluate(options_.eval_episodes, kEvalSeeds + options_.seed * kSeedStride, state->episode,
                false);
     }

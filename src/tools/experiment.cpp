@@ -18,6 +18,13 @@
 // RAD run given more --episodes than it trained goes on training from its last
 // checkpoint to the new count and evaluates its final policy again (evals.csv
 // then holds both final evaluations; summary.yaml is the later one's).
+//
+// The periodic evaluations (after every --eval-every episodes, the last
+// included) play scenes of their own; the policy that did best in them (the
+// later one on a tie) is kept as best_checkpoint.pt, recorded in
+// best_policy.txt, and given the final evaluation's scenes too at the end
+// (best_episodes.csv; summary.yaml's best_policy_* lines). The final policy
+// remains the run's result; the best one is what a user would deploy.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -26,6 +33,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -33,6 +41,7 @@
 #include <vector>
 
 #include "coder/core/atomic_file.h"
+#include "coder/core/best_policy.h"
 #include "coder/core/coder_config.h"
 #include "coder/core/command_line.h"
 #include "coder/core/critic_watch.h"
@@ -198,7 +207,7 @@ void makeDirectories(const std::string& path) {
 
 // The run's CSV logs: the observer opens them in this order, and log_rows.txt
 // names them.
-enum LogId { kEpisodesLog, kEvalsLog, kTrainLog, kPretrainLog, kLogCount };
+enum LogId { kEpisodesLog, kEvalsLog, kTrainLog, kPretrainLog, kBestLog, kLogCount };
 struct LogSpec {
   const char* file;
   const char* header;
@@ -208,6 +217,8 @@ const LogSpec kLogs[kLogCount] = {
     {"evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed"},
     {"train.csv", coder::core::kTrainLogColumns},
     {"pretrain.csv", "iteration,loss,accuracy,elapsed"},
+    // The best policy's final-evaluation episodes, as episodes.csv has them.
+    {"best_episodes.csv", "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"},
 };
 const char* const kStateMark = "loop state:\n";
 
@@ -276,6 +287,11 @@ class RunObserver : public coder::core::LoopObserver {
     for (const LogSpec& log : kLogs) {
       logs_.emplace_back(args.run_dir + "/" + log.file, log.header);
     }
+    const std::string best_path = args.run_dir + "/best_policy.txt";
+    if (std::ifstream(best_path).good()) {
+      best_ =
+          coder::core::BestPolicy::fromText(coder::core::AtomicFile::read(best_path), best_path);
+    }
   }
 
   double elapsed() const {
@@ -285,10 +301,7 @@ class RunObserver : public coder::core::LoopObserver {
 
   void onEpisode(const std::string& kind, int index, const coder::core::EpisodeOutcome& o,
                  const LoopState& state, std::int64_t updates) override {
-    logs_[kEpisodesLog].row() << kind << "," << index << "," << (o.success ? 1 : 0) << ","
-                              << o.episode_return << "," << o.steps << "," << o.wall_time << ","
-                              << state_->env_steps << "," << updates << "," << elapsed() << "\n";
-    logs_[kEpisodesLog].flush();
+    logEpisode(kEpisodesLog, kind, index, o, updates);
     if (kind == "train" && o.success && state_->first_success_episode < 0) {
       state_->first_success_episode = state.episode;
       state_->first_success_wall_time = elapsed();
@@ -303,6 +316,19 @@ class RunObserver : public coder::core::LoopObserver {
     }
   }
 
+  void logEpisode(LogId log, const std::string& kind, int index,
+                  const coder::core::EpisodeOutcome& o, std::int64_t updates) {
+    logs_[log].row() << kind << "," << index << "," << (o.success ? 1 : 0) << ","
+                     << o.episode_return << "," << o.steps << "," << o.wall_time << ","
+                     << state_->env_steps << "," << updates << "," << elapsed() << "\n";
+    logs_[log].flush();
+  }
+
+  // Plays the final evaluation's `episodes` scenes with the policy `best`
+  // names, logging each with logEpisode(kBestLog, ...); returns the successes.
+  using BestEvaluator = std::function<int(const coder::core::BestPolicy& best, int episodes)>;
+  void setBestEvaluator(BestEvaluator evaluate) { evaluate_best_ = std::move(evaluate); }
+
   void onEvaluation(int after, int successes, int episodes, bool final) override {
     logs_[kEvalsLog].row() << after << "," << successes << "," << episodes << ","
                            << (episodes > 0 ? static_cast<double>(successes) / episodes : 0.0)
@@ -315,6 +341,19 @@ class RunObserver : public coder::core::LoopObserver {
     if (final) {
       final_successes_ = successes;
       final_episodes_ = episodes;
+      // Before the loop marks the run finished, so that a kill in between
+      // resumes into both evaluations again.
+      if (!best_.empty() && episodes > 0) {
+        best_final_successes_ = best_.episode() == after ? successes
+                                : evaluate_best_         ? evaluate_best_(best_, episodes)
+                                                         : -1;
+      }
+    } else if (episodes > 0 && best_.offer(after, agent_->updates(), successes, episodes)) {
+      // The checkpoint first: a kill between the two writes leaves a record
+      // that names an older update count than the file, which the end of
+      // the run notices instead of evaluating the wrong policy.
+      agent_->save(args_.run_dir + "/best_checkpoint.pt");
+      coder::core::AtomicFile::write(args_.run_dir + "/best_policy.txt", best_.toText());
     }
   }
 
@@ -368,6 +407,9 @@ class RunObserver : public coder::core::LoopObserver {
 
   int finalSuccesses() const { return final_successes_; }
   int finalEpisodes() const { return final_episodes_; }
+  const coder::core::BestPolicy& best() const { return best_; }
+  /// The best policy's final-evaluation successes; -1 when none was evaluated.
+  int bestFinalSuccesses() const { return best_final_successes_; }
 
  private:
   const Args& args_;
@@ -381,7 +423,55 @@ class RunObserver : public coder::core::LoopObserver {
   int count_ = 0;
   int final_successes_ = -1;
   int final_episodes_ = 0;
+  coder::core::BestPolicy best_;
+  BestEvaluator evaluate_best_;
+  int best_final_successes_ = -1;
 };
+
+// Forwards the best policy's evaluation episodes to the run's best log.
+class BestEvalObserver : public coder::core::LoopObserver {
+ public:
+  BestEvalObserver(RunObserver* run, std::int64_t updates) : run_(run), updates_(updates) {}
+  void onEpisode(const std::string& kind, int index, const coder::core::EpisodeOutcome& o,
+                 const LoopState& /*state*/, std::int64_t /*updates*/) override {
+    run_->logEpisode(kBestLog, kind, index, o, updates_);
+  }
+
+ private:
+  RunObserver* run_;
+  std::int64_t updates_;
+};
+
+// The final evaluation's successes of the policy in best_checkpoint.pt, on
+// the final policy's scenes; -1, with the reason on stderr, when the file is
+// not the policy best_policy.txt names.
+int evaluateBestPolicy(const Args& args, const coder::core::CoderConfig& config,
+                       const coder::core::LoopOptions& options, coder::sim::SimEnv* env,
+                       coder::replay::ReplayBuffer* buffer, RunObserver* observer,
+                       const coder::core::BestPolicy& best, int episodes) {
+  const std::string path = args.run_dir + "/best_checkpoint.pt";
+  coder::learning::SacAgent agent(config);
+  agent.load(path);
+  if (agent.updates() != best.updates()) {
+    std::fprintf(stderr,
+                 "coder_experiment: %s holds the policy of update %lld but best_policy.txt names "
+                 "update %lld (a run killed between the two writes); the best policy is not "
+                 "evaluated\n",
+                 path.c_str(), static_cast<long long>(agent.updates()),
+                 static_cast<long long>(best.updates()));
+    return -1;
+  }
+  BestEvalObserver log(observer, best.updates());
+  coder::core::TrainingLoop loop(env, &agent, buffer, config, options, &log);
+  const int successes = loop.evaluate(episodes, coder::core::finalEvaluationSeed(options.seed, 0),
+                                      best.episode(), true);
+  std::printf(
+      "[%7.0f s] best policy (after %d episodes, %d/%d in the periodic evaluations): "
+      "%d/%d final successes\n",
+      observer->elapsed(), best.episode(), best.successes(), best.episodes(), successes, episodes);
+  std::fflush(stdout);
+  return successes;
+}
 
 // A run trains on one simulator scene revision from start to end: a new run
 // records this build's revision in sim_revision.txt, and a resumed run that
@@ -513,8 +603,13 @@ int main(int argc, char** argv) {
     RunObserver observer(args, config.sac, &agent, &state);
     coder::core::TrainingLoop loop(&env, &agent, &buffer, config, options, &observer);
     const bool was_finished = state.finished;
+    observer.setBestEvaluator([&](const coder::core::BestPolicy& best, int episodes) {
+      return evaluateBestPolicy(args, config, options, &env, &buffer, &observer, best, episodes);
+    });
     loop.run(&state);
     if (!was_finished) {
+      const coder::core::BestPolicy& best = observer.best();
+      const int best_final = observer.bestFinalSuccesses();
       std::ofstream summary(args.run_dir + "/summary.yaml");
       summary << "task: " << args.task << "\nsim_revision: " << coder::sim::kSceneRevision
               << "\nmethod: " << args.method << "\ndemos: " << args.demos
@@ -532,10 +627,21 @@ int main(int argc, char** argv) {
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode
               << "\nfirst_success_wall_time: " << state.first_success_wall_time
-              << "\nwall_time: " << observer.elapsed() << "\n";
+              << "\nwall_time: " << observer.elapsed()
+              << "\nbest_policy_episode: " << best.episode()
+              << "\nbest_policy_validation_successes: " << best.successes()
+              << "\nbest_policy_validation_episodes: " << best.episodes()
+              << "\nbest_policy_final_successes: " << best_final << "\n";
       if (observer.finalEpisodes() > 0) {
         std::printf("done: %d/%d final successes, %.0f s\n", observer.finalSuccesses(),
                     observer.finalEpisodes(), observer.elapsed());
+        if (best_final >= 0) {
+          std::printf(
+              "best policy: after %d episodes (%d/%d in the periodic evaluations), %d/%d "
+              "final successes\n",
+              best.episode(), best.successes(), best.episodes(), best_final,
+              observer.finalEpisodes());
+        }
       } else {
         std::printf("done: no final evaluation (--final-eval 0), %.0f s\n", observer.elapsed());
       }

@@ -187,9 +187,12 @@ TEST(TrainingLoop, CoderCollectsDemosPretrainsTrainsAndEvaluates) {
   EXPECT_EQ(agent.updates(), static_cast<std::int64_t>(store.size()) - 7);
   EXPECT_EQ(recorder.episodes["demo"], 2);
   EXPECT_EQ(recorder.episodes["train"], 4);
-  ASSERT_EQ(recorder.evaluations.size(), 2U);  // after episode 2, then the final one
+  // Periodic evaluations after episodes 2 and 4 (the last, on the same
+  // scenes as the earlier ones), then the final one on its own scenes.
+  ASSERT_EQ(recorder.evaluations.size(), 3U);
   EXPECT_EQ(recorder.evaluations[0], (std::array<int, 4>{2, 3, 3, 0}));
-  EXPECT_EQ(recorder.evaluations[1], (std::array<int, 4>{4, 5, 5, 1}));
+  EXPECT_EQ(recorder.evaluations[1], (std::array<int, 4>{4, 3, 3, 0}));
+  EXPECT_EQ(recorder.evaluations[2], (std::array<int, 4>{4, 5, 5, 1}));
   EXPECT_TRUE(state.finished);
   // Transitions carry episode ids and steps; the last of an episode is done.
   const Transition& last_demo = store.all[2];

@@ -23,7 +23,7 @@ struct LoopOptions {
   bool pretrain = true;          ///< contrastive pre-training (coder only)
   int episodes =
       80;  ///< online training episodes (coder, rad); with learn false, -1 = until stopped
-  int eval_every = 10;           ///< [training episodes] between evaluations; 0 = never
+  int eval_every = 10;  ///< [training episodes] between evaluations (the last included); 0 = never
   int eval_episodes = 10;        ///< deterministic episodes per evaluation
   int final_eval_episodes = 30;  ///< deterministic episodes at the end
   int max_episode_steps = 1000;  ///< safety cap; the Env's own time limit normally ends episodes
