@@ -244,6 +244,20 @@ grep -qF "best_checkpoint.pt holds the policy of update" "$dir.log" &&
   grep -qF "but best_policy.txt names update 999999" "$dir.log" &&
   grep -q "^best_policy_final_successes: -1$" "$dir/summary.yaml" ||
   fail "best mismatch: $(cat "$dir.log")"
+# An earlier best (a record set to outrank every later evaluation, naming the
+# update its checkpoint holds) plays the final scenes itself.
+dir=$scratch/best_earlier
+cp -r "$scratch/coder" "$dir"
+updates=$(sed -n 's/^updates //p' "$scratch/coder/best_policy.txt")
+printf 'episode 1\nupdates %s\nsuccesses 1\nepisodes 1\n' "$updates" > "$dir/best_policy.txt"
+"$exe" "${common[@]}" --method coder --episodes 3 --eval-every 0 --run-dir "$dir" > "$dir.log" 2>&1 ||
+  { cat "$dir.log"; fail "earlier best: run exited non-zero"; }
+best_final=$(sed -n 's/^best_policy_final_successes: //p' "$dir/summary.yaml")
+[ "$(grep -c '^eval,' "$dir/best_episodes.csv")" = 2 ] &&
+  [ "$best_final" = "$(grep -c '^eval,[01],1,' "$dir/best_episodes.csv")" ] &&
+  grep -q "^best_policy_episode: 1$" "$dir/summary.yaml" &&
+  grep -q "best policy (after 1 episodes, 1/1 in the periodic evaluations): $best_final/2 final" \
+    "$dir.log" || fail "earlier best: $(cat "$dir.log")"
 dir=$scratch/best_bad
 cp -r "$scratch/coder" "$dir"
 echo "episode one" > "$dir/best_policy.txt"
