@@ -16,7 +16,8 @@ if [ ! -f "$run/summary.yaml" ]; then
 fi
 dest=$root/docs/results/runs/$name
 mkdir -p "$dest"
-for f in command.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml warnings.log; do
+for f in command.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml warnings.log \
+  best_policy.txt best_episodes.csv; do
   if [ -f "$run/$f" ]; then
     cp "$run/$f" "$dest/"
   fi
@@ -26,7 +27,12 @@ if [ -f "$dest/summary.yaml" ]; then
   awk -F': ' '{ v[$1] = $2 } END {
     printf "%s %s: %s/%s final, first success at episode %s (%.0f s), %s episodes in %.0f s, %s updates\n",
       v["task"], v["method"], v["final_successes"], v["final_episodes"], v["first_success_episode"],
-      v["first_success_wall_time"], v["training_episodes"], v["wall_time"], v["updates"] }' "$dest/summary.yaml"
+      v["first_success_wall_time"], v["training_episodes"], v["wall_time"], v["updates"]
+    if (v["best_policy_final_successes"] + 0 >= 0 && v["best_policy_episode"] != "")
+      printf "best policy: after %s episodes (%s/%s in the periodic evaluations), %s/%s final\n",
+        v["best_policy_episode"], v["best_policy_validation_successes"],
+        v["best_policy_validation_episodes"], v["best_policy_final_successes"], v["final_episodes"] }' \
+    "$dest/summary.yaml"
 else
   echo "partial: evaluations so far (after_episode,successes,episodes,...):"
   tail -n +2 "$dest/evals.csv"

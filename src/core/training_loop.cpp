@@ -57,6 +57,9 @@ std::string LoopState::toText() const {
       << "wall_time " << wall_time << "\n"
       << "first_success_episode " << first_success_episode << "\n"
       << "first_success_wall_time " << first_success_wall_time << "\n";
+  if (!rng.empty()) {
+    out << "rng " << rng << "\n";
+  }
   return out.str();
 }
 
@@ -73,6 +76,15 @@ LoopState LoopState::fromText(const std::string& text, const std::string& source
     std::istringstream fields(line);
     std::string key;
     double value = 0;
+    if (line.compare(0, 4, "rng ") == 0) {
+      std::mt19937_64 check;
+      s.rng = line.substr(4);
+      if (!(std::istringstream(s.rng) >> check)) {
+        throw Error(source + ": line " + std::to_string(number) +
+                    ": rng is not the state of a random number generator");
+      }
+      continue;
+    }
     if (!(fields >> key >> value)) {
       throw Error(source + ": line " + std::to_string(number) + " is not '<key> <number>'");
     }
@@ -122,6 +134,9 @@ void TrainingLoop::run(LoopState* state) {
   if (state->finished) {
     return;
   }
+  if (!state->rng.empty()) {
+    std::istringstream(state->rng) >> rng_;
+  }
   // Past every stored episode (a resumed run's interrupted episode, another
   // actor's, an earlier actor process's), then onto this loop's residue.
   const std::uint64_t stride = options_.episode_id_stride;
@@ -145,7 +160,7 @@ void TrainingLoop::run(LoopState* state) {
              true);
   }
   state->finished = true;
-  observer_->onCheckpoint(*state);
+  checkpoint(state);
 }
 
 void TrainingLoop::collectDemos(LoopState* state) {
@@ -170,7 +185,7 @@ void TrainingLoop::collectDemos(LoopState* state) {
     observer_->onEpisode("demo", state->demos_collected, outcome, *state, agent_->updates());
     ++state->demos_collected;
   }
-  observer_->onCheckpoint(*state);
+  checkpoint(state);
 }
 
 void TrainingLoop::pretrainEncoder(LoopState* state) {
@@ -186,7 +201,7 @@ void TrainingLoop::pretrainEncoder(LoopState* state) {
   }
   agent_->finishPretraining();
   state->pretrained = true;
-  observer_->onCheckpoint(*state);
+  checkpoint(state);
 }
 
 void TrainingLoop::trainBehaviourCloning(LoopState* state) {
@@ -201,7 +216,7 @@ void TrainingLoop::trainBehaviourCloning(LoopState* state) {
       observer_->onUpdate(static_cast<std::int64_t>(i + 1), m);
     }
     state->bc_trained = true;
-    observer_->onCheckpoint(*state);
+    checkpoint(state);
   }
 }
 
@@ -252,8 +267,15 @@ void TrainingLoop::trainOnline(LoopState* state) {
       evaluate(options_.eval_episodes, kEvalSeeds + options_.seed * kSeedStride, state->episode,
                false);
     }
-    observer_->onCheckpoint(*state);
+    checkpoint(state);
   }
+}
+
+void TrainingLoop::checkpoint(LoopState* state) {
+  std::ostringstream text;
+  text << rng_;
+  state->rng = text.str();
+  observer_->onCheckpoint(*state);
 }
 
 int TrainingLoop::evaluate(int episodes, std::uint64_t seed_base, int after_episode, bool final) {

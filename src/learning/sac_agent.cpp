@@ -1,5 +1,6 @@
 #include "coder/learning/sac_agent.h"
 
+#include <ATen/CPUGeneratorImpl.h>
 #include <ATen/Context.h>
 #include <torch/autograd.h>
 #include <torch/nn/functional/loss.h>
@@ -8,6 +9,7 @@
 #include <torch/serialize/output-archive.h>
 
 #include <cmath>
+#include <mutex>
 #include <random>
 #include <sstream>
 
@@ -466,6 +468,16 @@ void SacAgent::save(const std::string& path) const {
   archive.write("updates", c10::IValue(m.updates));
   archive.write("pretrain_iterations", c10::IValue(m.pretrain_iterations));
   archive.write("pretrained", c10::IValue(m.pretrained));
+  // The random streams too, so that a run resumed from here draws the crops
+  // and the policy's noise an uninterrupted one would.
+  std::ostringstream crop_rng;
+  crop_rng << m.rng;
+  archive.write("crop_rng", c10::IValue(crop_rng.str()));
+  {
+    at::Generator generator = at::detail::getDefaultCPUGenerator();
+    std::lock_guard<std::mutex> lock(generator.mutex());
+    archive.write("torch_cpu_rng", generator.get_state());
+  }
   std::ostringstream bytes;
   archive.save_to(bytes);
   core::AtomicFile::write(path, bytes.str());
@@ -495,6 +507,22 @@ void SacAgent::load(const std::string& path) {
     m.updates = value.toInt();
     archive.read("pretrain_iterations", value);
     m.pretrain_iterations = value.toInt();
+    // Checkpoints written before the random streams were saved lack them;
+    // those streams then go on from this agent's seed.
+    if (archive.try_read("crop_rng", value)) {
+      std::istringstream in(value.toStringRef());
+      std::mt19937_64 rng;
+      if (!(in >> rng)) {
+        throw Error(path + ": crop_rng is not the state of a random number generator");
+      }
+      m.rng = rng;
+    }
+    torch::Tensor rng_state;
+    if (archive.try_read("torch_cpu_rng", rng_state)) {
+      at::Generator generator = at::detail::getDefaultCPUGenerator();
+      std::lock_guard<std::mutex> lock(generator.mutex());
+      generator.set_state(rng_state.cpu());
+    }
     torch::Tensor w;
     if (archive.try_read("contrastive_w", w)) {
       m.contrastive_w = w.clone().to(m.device).requires_grad_(true);

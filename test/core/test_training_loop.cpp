@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
 
 #include "coder/core/episode_runner.h"
 #include "coder/core/error.h"
@@ -92,8 +93,9 @@ class FakeStore : public TransitionStore {
     }
     return ts.size();
   }
-  Batch sample(std::size_t n, double demo_fraction, std::mt19937_64*) const override {
+  Batch sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const override {
     ++shares[demo_fraction];
+    draws.push_back((*rng)());
     Batch b;
     b.size = static_cast<int>(n);
     return b;
@@ -128,7 +130,8 @@ class FakeStore : public TransitionStore {
     return m;
   }
   std::vector<Transition> all;
-  mutable std::map<double, int> shares;  ///< demo_fraction asked for -> samples
+  mutable std::map<double, int> shares;      ///< demo_fraction asked for -> samples
+  mutable std::vector<std::uint64_t> draws;  ///< the loop's stream, one draw per sample
 };
 
 class Recorder : public LoopObserver {
@@ -140,7 +143,11 @@ class Recorder : public LoopObserver {
   void onEvaluation(int after, int successes, int n, bool final) override {
     evaluations.push_back({after, successes, n, final ? 1 : 0});
   }
-  void onCheckpoint(const LoopState&) override { ++checkpoints; }
+  void onCheckpoint(const LoopState& state) override {
+    ++checkpoints;
+    saved.push_back(state);
+  }
+  std::vector<LoopState> saved;  ///< every checkpoint's state, in order
   std::map<std::string, int> episodes;
   std::vector<std::array<int, 4>> evaluations;
   int checkpoints = 0;
@@ -273,6 +280,39 @@ TEST(TrainingLoop, ResumesWithoutRepeatingFinishedPhases) {
   TrainingLoop again(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
   again.run(&state);  // finished: nothing happens
   EXPECT_EQ(recorder.episodes["train"], 1);
+}
+
+// A run resumed from a checkpoint draws its batches from where the
+// interrupted one stood, not again from the seed.
+TEST(TrainingLoop, AResumedRunDrawsWhatAnUninterruptedOneDraws) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore whole;
+  Recorder recorder;
+  TrainingLoop uninterrupted(&env, &agent, &whole, smallConfig(), options("coder"), &recorder);
+  LoopState state;
+  uninterrupted.run(&state);
+
+  FakeStore store;
+  Recorder first;
+  TrainingLoop interrupted(&env, &agent, &store, smallConfig(), options("coder"), &first);
+  LoopState partial;
+  interrupted.run(&partial);
+  // The checkpoint after training episode 2, read back as a new process would.
+  const auto at2 = std::find_if(first.saved.begin(), first.saved.end(),
+                                [](const LoopState& s) { return s.episode == 2; });
+  ASSERT_NE(at2, first.saved.end());
+  ASSERT_FALSE(at2->rng.empty());
+  LoopState resumed = LoopState::fromText(at2->toText(), "loop_state.txt");
+  // The store as it stood then: two demos of 3 steps, two episodes of 5.
+  store.all.resize(6 + 2 * 5);
+  store.draws.clear();
+  TrainingLoop again(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
+  again.run(&resumed);
+  // One batch a step from the 8th transition on: 9 drawn before the checkpoint.
+  ASSERT_EQ(whole.draws.size(), 6U + 4 * 5 - 7);
+  const std::vector<std::uint64_t> rest(whole.draws.begin() + 9, whole.draws.end());
+  EXPECT_EQ(store.draws, rest);
 }
 
 // An acting-only loop (an actor process) of `episodes` training episodes.
@@ -460,6 +500,21 @@ TEST(LoopState, RoundTripsAndRejectsGarbage) {
   s.first_success_episode = 7;
   const LoopState r = LoopState::fromText(s.toText(), "state");
   EXPECT_EQ(r.toText(), s.toText());
+  std::mt19937_64 rng(5);
+  rng.discard(3);
+  std::ostringstream text;
+  text << rng;
+  s.rng = text.str();
+  EXPECT_EQ(LoopState::fromText(s.toText(), "state").rng, s.rng);
+  try {
+    LoopState::fromText("episode 3\nrng 1 2 x\n", "state.txt");
+    ADD_FAILURE() << "a malformed rng line was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "state.txt: line 2: rng is not the state of a random number generator"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(LoopState::fromText("episode twelve\n", "state.txt"), Error);
   EXPECT_THROW(LoopState::fromText("episodes 3\n", "state.txt"), Error);
 }

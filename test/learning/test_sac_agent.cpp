@@ -290,6 +290,24 @@ TEST_F(SacAgentTest, CheckpointRoundTripReproducesOutputsBitForBit) {
   EXPECT_EQ(b.updates(), 6);
 }
 
+// A resumed run goes on as the uninterrupted one does: the checkpoint holds
+// the crops' random stream and the policy noise's, so the next update after
+// a load is the one the saved agent makes.
+TEST_F(SacAgentTest, AnUpdateAfterALoadIsTheOneTheSavedAgentMakes) {
+  DotBandit task(32, 11);
+  SacAgent a(tinyConfig(4));
+  for (int i = 0; i < 5; ++i) {
+    a.update(task.batch(16));
+  }
+  const std::string path = tempPath("resume.pt");
+  a.save(path);
+  const core::Batch next = task.batch(16);
+  const core::Metrics expected = a.update(next);
+  SacAgent b(tinyConfig(5));
+  b.load(path);
+  EXPECT_EQ(b.update(next), expected);
+}
+
 TEST_F(SacAgentTest, CheckpointErrorsNameTheFileAndTheMismatch) {
   SacAgent a(tinyConfig(4));
   const std::string path = tempPath("mismatch.pt");

@@ -55,6 +55,12 @@ struct LoopState {
   double wall_time = 0.0;               ///< [s] of the run so far, across resumes
   int first_success_episode = -1;       ///< training episode of the first success
   double first_success_wall_time = -1;  ///< [s] into the run
+  /// The loop's random stream (batch sampling, warm-up actions) as text: a
+  /// run resumed on a store as it stood at this checkpoint draws what the
+  /// uninterrupted run would (transitions stored after the checkpoint, which
+  /// a durable replay buffer keeps, change later batches). Empty in a state
+  /// saved before it was kept; the stream then starts again from the seed.
+  std::string rng;
 
   std::string toText() const;
   /// @throws Error naming `source` and the line that does not parse.
@@ -99,6 +105,8 @@ class TrainingLoop {
   void pretrainEncoder(LoopState* state);
   void trainBehaviourCloning(LoopState* state);
   void trainOnline(LoopState* state);
+  /// Records the random stream in `state` and hands it to the observer.
+  void checkpoint(LoopState* state);
 
   Env* env_;
   Agent* agent_;
