@@ -33,6 +33,10 @@ def main():
         colour = colours[i % len(colours)] if colours else None
         label = os.path.basename(run.rstrip("/"))
         evals = read(os.path.join(run, "evals.csv"))
+        # The last training episode has a periodic evaluation and the final
+        # one; the curve shows the final one there, as for older runs.
+        finals = {e["after_episode"] for e in evals if e["final"] == "1"}
+        evals = [e for e in evals if e["final"] == "1" or e["after_episode"] not in finals]
         top.plot([int(e["after_episode"]) for e in evals], [float(e["rate"]) for e in evals],
                  marker="o", label=label, color=colour)
         # A resumed run logs again the episodes after its last checkpoint:
