@@ -24,7 +24,8 @@
 // later one on a tie) is kept as best_checkpoint.pt, recorded in
 // best_policy.txt, and given the final evaluation's scenes too at the end
 // (best_episodes.csv; summary.yaml's best_policy_* lines). The final policy
-// remains the run's result; the best one is what a user would deploy.
+// remains the run's result; the best one shows whether a run learned its
+// task and then lost part of it (coder_sim_view --checkpoint replays it).
 #include <sys/stat.h>
 
 #include <algorithm>
