@@ -2,7 +2,8 @@
 # Smoke and resume test of coder_experiment on the simulator with a small
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after a checkpoint resumes without repeating its
-# demonstrations or pre-training, or logging an episode twice; a finished run
+# demonstrations or pre-training, or logging an episode twice, and one
+# stopped by SIGTERM resumes exactly as if it had not stopped; a finished run
 # extends to more episodes, and one started on another simulator revision is
 # not trained on; the periodic evaluations choose a best policy that the final
 # scenes then test; bad --precision / --updates-per-step values and
@@ -175,6 +176,38 @@ fi
 awk -F, 'NR > 2 && $1 <= last { exit 1 } { last = $1 }' "$dir/train.csv" ||
   fail "resume: train.csv updates not increasing"
 echo "ok: resumed after SIGKILL"
+
+# SIGTERM stops a run at the end of its training episode, at a checkpoint;
+# resumed, it goes on exactly as the same run without a stop: the same
+# episodes, returns, evaluations and losses (wall times aside).
+exact=(--task reach --demos 2 --episodes 4 --eval-every 2 --eval-episodes 1 --final-eval 2
+       --threads 1 --checkpoint-every 100 --config "$src/test/data/smoke_coder.yaml" --method coder)
+"$exe" "${exact[@]}" --run-dir "$scratch/straight" > "$scratch/straight.log" 2>&1 ||
+  { cat "$scratch/straight.log"; fail "uninterrupted run exited non-zero"; }
+dir=$scratch/stopped
+"$exe" "${exact[@]}" --run-dir "$dir" > "$dir.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 1200); do
+  if [ -f "$dir/episodes.csv" ] && grep -q '^train,1,' "$dir/episodes.csv"; then
+    break
+  fi
+  sleep 0.05
+done
+kill -TERM "$pid"
+status=0
+wait "$pid" || status=$?
+[ "$status" -eq 143 ] &&
+  grep -q "^stopped by signal 15 after training episode [1-4], at a checkpoint; the same command resumes the run$" "$dir.log" ||
+  fail "SIGTERM: status $status: $(tail -3 "$dir.log")"
+[ ! -e "$dir/summary.yaml" ] || fail "SIGTERM: the stopped run wrote summary.yaml"
+"$exe" "${exact[@]}" --run-dir "$dir" > "$dir.resumed.log" 2>&1 ||
+  { cat "$dir.resumed.log"; fail "run stopped by SIGTERM did not resume"; }
+for cols in "episodes.csv 1-5,7,8" "evals.csv 1-6" "train.csv 1-7,9,10"; do
+  read -r log fields <<<"$cols"
+  cmp -s <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") ||
+    fail "stopped and resumed: $log differs from the uninterrupted run's: $(diff <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") | head -4)"
+done
+echo "ok: a run stopped by SIGTERM resumes exactly as if it had not stopped"
 
 # A finished run given more episodes trains on from its checkpoint (no demos
 # or pre-training again) and evaluates its final policy a second time; one
@@ -564,4 +597,4 @@ out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "
 [ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
   fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
-echo "13 passed, 0 failed"
+echo "14 passed, 0 failed"

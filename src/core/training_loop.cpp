@@ -153,7 +153,9 @@ void TrainingLoop::run(LoopState* state) {
     if (options_.method == "coder" && options_.pretrain && options_.learn) {
       pretrainEncoder(state);
     }
-    trainOnline(state);
+    if (!trainOnline(state)) {
+      return;
+    }
   }
   if (options_.final_eval_episodes > 0) {
     evaluate(options_.final_eval_episodes, finalEvaluationSeed(options_.seed, 0), state->episode,
@@ -220,7 +222,7 @@ void TrainingLoop::trainBehaviourCloning(LoopState* state) {
   }
 }
 
-void TrainingLoop::trainOnline(LoopState* state) {
+bool TrainingLoop::trainOnline(LoopState* state) {
   UpdateSchedule schedule(config_.sac.updates_per_step,
                           static_cast<std::uint64_t>(config_.sac.batch_size));
   schedule.setCredit(state->update_credit);
@@ -268,7 +270,11 @@ void TrainingLoop::trainOnline(LoopState* state) {
                false);
     }
     checkpoint(state);
+    if (observer_->stopRequested()) {
+      return false;
+    }
   }
+  return true;
 }
 
 void TrainingLoop::checkpoint(LoopState* state) {

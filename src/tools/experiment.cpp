@@ -18,6 +18,9 @@
 // RAD run given more --episodes than it trained goes on training from its last
 // checkpoint to the new count and evaluates its final policy again (evals.csv
 // then holds both final evaluations; summary.yaml is the later one's).
+// SIGINT or SIGTERM stops a run at the end of its current training episode,
+// with a checkpoint there (a second signal ends it at once): resumed, it
+// goes on exactly as if it had not stopped.
 //
 // The periodic evaluations (after every --eval-every episodes, the last
 // included) play scenes of their own; the policy that did best in them (the
@@ -27,6 +30,8 @@
 // remains the run's result; the best one shows whether a run learned its
 // task and then lost part of it (coder_sim_view --checkpoint replays it).
 #include <sys/stat.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <chrono>
@@ -59,6 +64,22 @@
 namespace {
 
 using coder::core::LoopState;
+
+// The signal that asked the run to stop; 0 while none has.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void onStopSignal(int signal) { g_stop_signal = signal; }
+
+// SIGINT and SIGTERM ask for a stop at the next checkpoint; the handler
+// resets itself, so a second signal ends the process at once.
+void installStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  action.sa_flags = SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 using coder::core::Metrics;
 
 // A number in the config that one run may set from the command line: its
@@ -391,8 +412,10 @@ class RunObserver : public coder::core::LoopObserver {
     }
   }
 
+  bool stopRequested() override { return g_stop_signal != 0; }
+
   void onCheckpoint(const LoopState& state) override {
-    const bool phase_end = state.episode == 0 || state.finished;
+    const bool phase_end = state.episode == 0 || state.finished || g_stop_signal != 0;
     if (!phase_end && state.episode % args_.checkpoint_every != 0) {
       return;
     }
@@ -607,7 +630,15 @@ int main(int argc, char** argv) {
     observer.setBestEvaluator([&](const coder::core::BestPolicy& best, int episodes) {
       return evaluateBestPolicy(args, config, options, &env, &buffer, &observer, best, episodes);
     });
+    installStopHandlers();
     loop.run(&state);
+    if (!state.finished) {
+      std::printf(
+          "stopped by signal %d after training episode %d, at a checkpoint; the same command "
+          "resumes the run\n",
+          static_cast<int>(g_stop_signal), state.episode);
+      return 128 + static_cast<int>(g_stop_signal);
+    }
     if (!was_finished) {
       const coder::core::BestPolicy& best = observer.best();
       const int best_final = observer.bestFinalSuccesses();

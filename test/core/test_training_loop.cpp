@@ -315,6 +315,27 @@ TEST(TrainingLoop, AResumedRunDrawsWhatAnUninterruptedOneDraws) {
   EXPECT_EQ(store.draws, rest);
 }
 
+// An observer that asks to stop after training episode 2.
+class StopAfterTwo : public Recorder {
+ public:
+  bool stopRequested() override { return !saved.empty() && saved.back().episode >= 2; }
+};
+
+TEST(TrainingLoop, StopsAtTheCheckpointTheObserverAsksToStopAt) {
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  StopAfterTwo recorder;
+  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
+  LoopState state;
+  loop.run(&state);
+  EXPECT_EQ(state.episode, 2);
+  EXPECT_FALSE(state.finished);
+  EXPECT_EQ(recorder.saved.back().episode, 2);
+  ASSERT_EQ(recorder.evaluations.size(), 1U);  // the periodic one after 2; no final one
+  EXPECT_EQ(recorder.evaluations[0][3], 0);
+}
+
 // An acting-only loop (an actor process) of `episodes` training episodes.
 LoopOptions actingOptions(const std::string& method, int episodes) {
   LoopOptions o = options(method);

@@ -82,6 +82,9 @@ class LoopObserver {
   virtual void onUpdate(std::int64_t /*updates*/, const Metrics& /*metrics*/) {}
   /// Called when a consistent point is reached; persist `state` and the agent here.
   virtual void onCheckpoint(const LoopState& /*state*/) {}
+  /// Asked after each training episode's onCheckpoint: true ends run() there,
+  /// unfinished, so the observer should have persisted that checkpoint.
+  virtual bool stopRequested() { return false; }
 };
 
 /// The whole CoDER procedure on one Env, in one process: demonstrations from
@@ -94,7 +97,9 @@ class TrainingLoop {
   TrainingLoop(Env* env, Agent* agent, TransitionStore* store, const CoderConfig& config,
                LoopOptions options, LoopObserver* observer);
 
-  /// Runs from `state` to the end; `state` is updated as it goes.
+  /// Runs from `state` to the end, or to the checkpoint after which the
+  /// observer asked to stop (state->finished stays false); `state` is
+  /// updated as it goes.
   void run(LoopState* state);
 
   /// Deterministic episodes on fixed seeds; returns the successes.
@@ -104,7 +109,8 @@ class TrainingLoop {
   void collectDemos(LoopState* state);
   void pretrainEncoder(LoopState* state);
   void trainBehaviourCloning(LoopState* state);
-  void trainOnline(LoopState* state);
+  /// @return false when the observer asked to stop.
+  bool trainOnline(LoopState* state);
   /// Records the random stream in `state` and hands it to the observer.
   void checkpoint(LoopState* state);
 
