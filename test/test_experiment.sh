@@ -27,6 +27,16 @@ common=(--task reach --demos 2 --episodes 2 --eval-every 1 --eval-episodes 1 --f
 
 fail() { echo "FAIL: $*"; exit 1; }
 
+# Waits (up to 60 s) until the run in $1 has logged training episode $2.
+wait_for_episode() {
+  for _ in $(seq 1 1200); do
+    if [ -f "$1/episodes.csv" ] && grep -q "^train,$2," "$1/episodes.csv"; then
+      return 0
+    fi
+    sleep 0.05
+  done
+}
+
 # Bad overrides are refused at once (status 2), naming the option and the value.
 refused() {
   local expected=$1
@@ -146,12 +156,7 @@ dir=$scratch/resume
 "$exe" "${common[@]}" --method coder --episodes 6 --checkpoint-every 2 --run-dir "$dir" \
   > "$dir.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 1200); do
-  if [ -f "$dir/episodes.csv" ] && grep -q '^train,3,' "$dir/episodes.csv"; then
-    break
-  fi
-  sleep 0.05
-done
+wait_for_episode "$dir" 3
 kill -KILL "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 grep -q '^episode [1-9]' "$dir/loop_state.txt" || fail "resume: no checkpoint before the kill"
@@ -187,12 +192,7 @@ exact=(--task reach --demos 2 --episodes 4 --eval-every 2 --eval-episodes 1 --fi
 dir=$scratch/stopped
 "$exe" "${exact[@]}" --run-dir "$dir" > "$dir.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 1200); do
-  if [ -f "$dir/episodes.csv" ] && grep -q '^train,1,' "$dir/episodes.csv"; then
-    break
-  fi
-  sleep 0.05
-done
+wait_for_episode "$dir" 1
 kill -TERM "$pid"
 status=0
 wait "$pid" || status=$?
