@@ -59,6 +59,7 @@ add_library(coder_core
   src/core/episode_runner.cpp
   src/core/memory_tuning.cpp
   src/core/metrics.cpp
+  src/core/random_state.cpp
   src/core/training_loop.cpp
   src/core/transition.cpp
   src/core/update_schedule.cpp
@@ -212,7 +213,8 @@ if(CATKIN_ENABLE_TESTING)
   coder_gtest(test_core test/core/test_action.cpp test/core/test_command_line.cpp
     test/core/test_yaml_reader.cpp
     test/core/test_coder_config.cpp test/core/test_training_loop.cpp test/core/test_csv_log.cpp
-    test/core/test_critic_watch.cpp test/core/test_best_policy.cpp)
+    test/core/test_critic_watch.cpp test/core/test_best_policy.cpp
+    test/core/test_random_state.cpp)
   target_link_libraries(test_core coder_core)
 
   coder_gtest(test_learning test/learning/test_torch_runtime.cpp

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "coder/core/error.h"
+#include "coder/core/random_state.h"
 
 namespace coder {
 namespace core {
@@ -77,12 +78,8 @@ LoopState LoopState::fromText(const std::string& text, const std::string& source
     std::string key;
     double value = 0;
     if (line.compare(0, 4, "rng ") == 0) {
-      std::mt19937_64 check;
       s.rng = line.substr(4);
-      if (!(std::istringstream(s.rng) >> check)) {
-        throw Error(source + ": line " + std::to_string(number) +
-                    ": rng is not the state of a random number generator");
-      }
+      randomStateFromText(s.rng, source + ": line " + std::to_string(number) + ": rng");
       continue;
     }
     if (!(fields >> key >> value)) {
@@ -135,7 +132,7 @@ void TrainingLoop::run(LoopState* state) {
     return;
   }
   if (!state->rng.empty()) {
-    std::istringstream(state->rng) >> rng_;
+    rng_ = randomStateFromText(state->rng, "loop state: rng");
   }
   // Past every stored episode (a resumed run's interrupted episode, another
   // actor's, an earlier actor process's), then onto this loop's residue.
@@ -278,9 +275,7 @@ bool TrainingLoop::trainOnline(LoopState* state) {
 }
 
 void TrainingLoop::checkpoint(LoopState* state) {
-  std::ostringstream text;
-  text << rng_;
-  state->rng = text.str();
+  state->rng = randomStateToText(rng_);
   observer_->onCheckpoint(*state);
 }
 

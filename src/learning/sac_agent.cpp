@@ -15,6 +15,7 @@
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/error.h"
+#include "coder/core/random_state.h"
 #include "coder/learning/image_crop.h"
 #include "coder/learning/torch_runtime.h"
 #include "networks.h"
@@ -470,9 +471,7 @@ void SacAgent::save(const std::string& path) const {
   archive.write("pretrained", c10::IValue(m.pretrained));
   // The random streams too, so that a run resumed from here draws the crops
   // and the policy's noise an uninterrupted one would.
-  std::ostringstream crop_rng;
-  crop_rng << m.rng;
-  archive.write("crop_rng", c10::IValue(crop_rng.str()));
+  archive.write("crop_rng", c10::IValue(core::randomStateToText(m.rng)));
   {
     at::Generator generator = at::detail::getDefaultCPUGenerator();
     std::lock_guard<std::mutex> lock(generator.mutex());
@@ -510,12 +509,7 @@ void SacAgent::load(const std::string& path) {
     // Checkpoints written before the random streams were saved lack them;
     // those streams then go on from this agent's seed.
     if (archive.try_read("crop_rng", value)) {
-      std::istringstream in(value.toStringRef());
-      std::mt19937_64 rng;
-      if (!(in >> rng)) {
-        throw Error(path + ": crop_rng is not the state of a random number generator");
-      }
-      m.rng = rng;
+      m.rng = core::randomStateFromText(value.toStringRef(), path + ": crop_rng");
     }
     torch::Tensor rng_state;
     if (archive.try_read("torch_cpu_rng", rng_state)) {
