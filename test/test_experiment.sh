@@ -2,8 +2,9 @@
 # Smoke and resume test of coder_experiment on the simulator with a small
 # network: every method completes and writes its logs and summary; a run
 # killed with SIGKILL after a checkpoint resumes without repeating its
-# demonstrations or pre-training, or logging an episode twice, and one
-# stopped by SIGTERM resumes exactly as if it had not stopped; a finished run
+# demonstrations or pre-training, or logging an episode twice, and, its
+# replay cut back to the checkpoint, exactly as if it had not stopped, as
+# does one stopped by SIGTERM; a finished run
 # extends to more episodes, and one started on another simulator revision is
 # not trained on; the periodic evaluations choose a best policy that the final
 # scenes then test; bad --precision / --updates-per-step values and
@@ -208,6 +209,28 @@ for cols in "episodes.csv 1-5,7,8" "evals.csv 1-6" "train.csv 1-7,9,10"; do
     fail "stopped and resumed: $log differs from the uninterrupted run's: $(diff <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") | head -4)"
 done
 echo "ok: a run stopped by SIGTERM resumes exactly as if it had not stopped"
+
+# SIGKILL after a checkpoint, with the transitions of the next episode
+# stored: resumed, the run cuts them from its replay (the resumed run plays
+# that episode again) and goes on exactly as the uninterrupted one.
+dir=$scratch/killed
+"$exe" "${exact[@]}" --checkpoint-every 2 --run-dir "$dir" > "$dir.log" 2>&1 &
+pid=$!
+wait_for_episode "$dir" 3
+kill -KILL "$pid" 2>/dev/null || true
+wait "$pid" 2>/dev/null || true
+grep -q '^episode 2$' "$dir/loop_state.txt" ||
+  fail "SIGKILL: the last checkpoint is not episode 2's: $(grep '^episode' "$dir/loop_state.txt")"
+"$exe" "${exact[@]}" --checkpoint-every 2 --run-dir "$dir" > "$dir.resumed.log" 2>&1 ||
+  { cat "$dir.resumed.log"; fail "run killed by SIGKILL did not resume"; }
+grep -qE "^replay recovery: removed 0 demo and [1-9][0-9]* online transition\(s\) of the episodes from [0-9]+ on$" \
+  "$dir.resumed.log" || fail "SIGKILL: no transitions cut from the replay: $(head -5 "$dir.resumed.log")"
+for cols in "episodes.csv 1-5,7,8" "evals.csv 1-6" "train.csv 1-7,9,10"; do
+  read -r log fields <<<"$cols"
+  cmp -s <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") ||
+    fail "killed and resumed: $log differs from the uninterrupted run's: $(diff <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") | head -4)"
+done
+echo "ok: a run killed after a checkpoint resumes exactly as if it had not stopped"
 
 # A finished run given more episodes trains on from its checkpoint (no demos
 # or pre-training again) and evaluates its final policy a second time; one

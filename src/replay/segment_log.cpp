@@ -148,10 +148,16 @@ std::vector<std::uint64_t> SegmentLog::listSegments() const {
 
 void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
   const std::vector<std::uint64_t> segments = listSegments();
+  cut_.reset();
   std::uint32_t newest_version = kVersion;
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const bool newest = s + 1 == segments.size();
     const std::string path = segmentPath(segments[s]);
+    if (cut_) {
+      // Past the cut: every record of this segment goes; they are still read
+      // (a corrupt one is an error whatever happens to it) and shown.
+      cut_->later_segments.push_back(segments[s]);
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
       ioFail(path, "cannot open replay segment");
@@ -204,7 +210,17 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
           throw StorageError(path + ": checksum mismatch in the record at offset " +
                              std::to_string(offset) + "; the log is corrupt");
         }
-        visit(segments[s], payload, length);
+        const bool kept = visit(segments[s], payload, length);
+        if (!kept && !cut_) {
+          cut_ = std::make_unique<PendingCut>(PendingCut{segments[s], offset, {}, 0});
+        } else if (kept && cut_) {
+          throw StorageError(path + ": the record at offset " + std::to_string(offset) +
+                             " is kept after the cut at offset " + std::to_string(cut_->offset) +
+                             " of " + segmentPath(cut_->segment));
+        }
+        if (cut_) {
+          ++cut_->records;
+        }
         offset += kRecordHeaderSize + length;
       }
     }
@@ -213,18 +229,24 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
         ioFail(path, "cannot truncate torn tail");
       }
     }
-    sizes_.emplace_back(segments[s], keep);
-    disk_bytes_ += keep;
+    if (cut_ && cut_->segment != segments[s]) {
+      continue;  // deleted by commitCut(); not part of the log from here on
+    }
+    const std::uint64_t live = cut_ ? cut_->offset : keep;
+    sizes_.emplace_back(segments[s], live);
+    disk_bytes_ += live;
     newest_version = version;
   }
   if (segments.empty()) {
     startSegment(1);
     return;
   }
-  current_ = segments.back();
+  current_ = sizes_.back().first;
   current_bytes_ = sizes_.back().second;
   if (newest_version != kVersion && current_bytes_ >= kHeaderSize) {
-    startSegment(current_ + 1);  // records of this version never go into an older segment
+    // Records of this version never go into an older segment. Numbered past
+    // every file there, a segment a cut deletes included.
+    startSegment(segments.back() + 1);
     return;
   }
   fd_ = ::open(segmentPath(current_).c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
@@ -241,6 +263,31 @@ void SegmentLog::open(const Visitor& visit, std::vector<std::string>* report) {
     sizes_.pop_back();
     startSegment(current_);
   }
+}
+
+std::size_t SegmentLog::commitCut(std::vector<std::string>* report) {
+  if (!cut_) {
+    return 0;
+  }
+  const std::string path = segmentPath(cut_->segment);
+  if (::truncate(path.c_str(), static_cast<off_t>(cut_->offset)) != 0) {
+    ioFail(path, "cannot cut the log");
+  }
+  for (const std::uint64_t segment : cut_->later_segments) {
+    if (::unlink(segmentPath(segment).c_str()) != 0 && errno != ENOENT) {
+      ioFail(segmentPath(segment), "cannot delete a segment past the cut");
+    }
+  }
+  syncDirectory(directory_);
+  std::string deleted;
+  if (!cut_->later_segments.empty()) {
+    deleted = ", and " + std::to_string(cut_->later_segments.size()) + " later segment(s) deleted";
+  }
+  report->push_back(path + ": cut at offset " + std::to_string(cut_->offset) + ", " +
+                    std::to_string(cut_->records) + " record(s) removed" + deleted);
+  const std::size_t records = cut_->records;
+  cut_.reset();
+  return records;
 }
 
 void SegmentLog::startSegment(std::uint64_t segment) {
@@ -267,6 +314,10 @@ void SegmentLog::startSegment(std::uint64_t segment) {
 }
 
 std::uint64_t SegmentLog::append(const std::vector<Record>& records) {
+  if (cut_) {
+    throw StorageError(segmentPath(cut_->segment) +
+                       ": append before the cut open() found was committed");
+  }
   std::string headers;  // every record's length and checksum, pointed into below
   headers.reserve(kRecordHeaderSize * records.size());
   std::size_t bytes = 0;

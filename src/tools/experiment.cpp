@@ -576,35 +576,45 @@ int main(int argc, char** argv) {
 
     coder::sim::SimEnv env(coder::sim::XarmSim::fromPackage(CODER_SOURCE_DIR, args.task));
     makeDirectories(args.run_dir);  // only once the task and options are known to be good
+    coder::learning::SacAgent agent(config);
+    LoopState state;
+    const std::string state_path = args.run_dir + "/loop_state.txt";
+    const bool resuming = std::ifstream(state_path).good();
+    std::string state_text;
+    if (resuming) {
+      state_text = coder::core::AtomicFile::read(state_path);
+      state = LoopState::fromText(state_text, state_path);
+      agent.load(args.run_dir + "/checkpoint.pt");
+    }
+    const bool extending =
+        resuming && state.finished && args.method != "bc" && args.episodes > state.episode;
+    if (resuming && (!state.finished || extending)) {
+      checkSceneRevision(args.run_dir);  // before the replay is opened, and maybe cut
+    }
     coder::replay::ReplayOptions replay;
     replay.directory = args.run_dir + "/replay";
     replay.capacity = static_cast<std::size_t>(config.replay.capacity);
     replay.demo_fraction = config.replay.demo_fraction;
     replay.height = replay.width = env.height();
+    // The replay as it stood at the checkpoint: a crash after it leaves the
+    // transitions of the episode it interrupted (or, before the first
+    // checkpoint, of every episode so far) stored, which the resumed run
+    // would otherwise learn from on top of its own.
+    replay.cut_from_episode = resuming ? state.next_episode_id : 1;
     coder::replay::ReplayBuffer buffer(replay);
     for (const auto& line : buffer.recoveryReport()) {
       std::printf("replay recovery: %s\n", line.c_str());
     }
-    coder::learning::SacAgent agent(config);
-
-    LoopState state;
-    const std::string state_path = args.run_dir + "/loop_state.txt";
-    if (std::ifstream(state_path).good()) {
-      const std::string state_text = coder::core::AtomicFile::read(state_path);
-      state = LoopState::fromText(state_text, state_path);
-      agent.load(args.run_dir + "/checkpoint.pt");
+    if (resuming) {
       std::printf("resuming %s: episode %d, %lld updates, %llu transitions in the replay\n",
                   args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
                   static_cast<unsigned long long>(buffer.size()));
-      if (state.finished && args.method != "bc" && args.episodes > state.episode) {
+      if (extending) {
         std::printf(
             "extending %s: it finished after %d training episodes; training on to %d, then a "
             "second final evaluation\n",
             args.run_dir.c_str(), state.episode, args.episodes);
         state.finished = false;
-      }
-      if (!state.finished) {
-        checkSceneRevision(args.run_dir);
       }
       dropRowsAfterCheckpoint(args.run_dir, state_text);
     } else {

@@ -8,7 +8,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <map>
 #include <random>
 #include <string>
 
@@ -441,6 +443,134 @@ TEST_F(ReplayBufferTest, TornTailIsTruncatedAndReported) {
   ReplayBuffer again(options());
   EXPECT_TRUE(again.recoveryReport().empty());
   EXPECT_EQ(again.counts().online_transitions, 3U);
+}
+
+// Every plain file in `dir` by name, with its bytes.
+std::map<std::string, std::string> directoryFiles(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (!entry.is_regular_file()) {
+      continue;
+    }
+    std::ifstream in(entry.path(), std::ios::binary);
+    files[entry.path().filename().string()] =
+        std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  return files;
+}
+
+// A run's replay: one demo episode (1), then online episodes 2, 3 and the
+// first 20 steps of 4 (where a crash stopped it), one insert per step as the
+// training loop makes them. `upto` stops after that episode instead.
+void storeRun(ReplayBuffer* buffer, std::uint32_t upto = 4) {
+  for (std::uint32_t s = 0; s < 5; ++s) {
+    buffer->insert({chainedStep(1, s, true, 5)});
+  }
+  for (std::uint32_t episode = 2; episode <= upto; ++episode) {
+    for (std::uint32_t s = 0; s < (episode == 4 ? 20U : 50U); ++s) {
+      buffer->insert({chainedStep(episode, s, false, 50)});
+    }
+  }
+}
+
+TEST_F(ReplayBufferTest, ACutLeavesTheLogAsItStoodBeforeTheCutEpisodes) {
+  // The same inserts up to episode 2 in another directory: what the log held
+  // at a checkpoint after episode 2. 16 kB segments: the cut starts inside a
+  // segment and deletes the later ones.
+  const std::string checkpoint_dir = dir_ + "/at_checkpoint";
+  ReplayOptions at_checkpoint = options();
+  at_checkpoint.directory = checkpoint_dir;
+  {
+    ReplayBuffer run(options());
+    storeRun(&run);
+    ReplayBuffer reference(at_checkpoint);
+    storeRun(&reference, 2);
+  }
+  const auto crashed = directoryFiles(dir_);
+  const auto expected = directoryFiles(checkpoint_dir);
+  ASSERT_GT(crashed.size(), expected.size());
+  ReplayOptions cut = options();
+  cut.cut_from_episode = 3;
+  {
+    ReplayBuffer buffer(cut);
+    EXPECT_EQ(buffer.counts().demo_transitions, 5U);
+    EXPECT_EQ(buffer.counts().online_transitions, 50U);
+    EXPECT_EQ(buffer.counts().online_episodes, 1U);
+    EXPECT_EQ(buffer.maxEpisodeId(), 2U);
+    const auto& report = buffer.recoveryReport();
+    ASSERT_FALSE(report.empty());
+    EXPECT_EQ(report.back(),
+              "removed 0 demo and 70 online transition(s) of the episodes from 3 on");
+    EXPECT_NE(report.front().find(": cut at offset "), std::string::npos) << report.front();
+    EXPECT_NE(report.front().find("later segment(s) deleted"), std::string::npos) << report.front();
+    // On disk the log is now byte for byte the one at the checkpoint.
+    EXPECT_EQ(directoryFiles(dir_), expected);
+    // Episode 3 played again goes where the first try went, as at the checkpoint.
+    for (std::uint32_t s = 0; s < 50; ++s) {
+      buffer.insert({chainedStep(3, s, false, 50)});
+    }
+  }
+  {
+    ReplayBuffer reference(at_checkpoint);
+    for (std::uint32_t s = 0; s < 50; ++s) {
+      reference.insert({chainedStep(3, s, false, 50)});
+    }
+  }
+  EXPECT_EQ(directoryFiles(dir_), directoryFiles(checkpoint_dir));
+  // Resumed from the next checkpoint (after episode 3), nothing goes.
+  cut.cut_from_episode = 4;
+  ReplayBuffer again(cut);
+  EXPECT_EQ(again.counts().online_transitions, 100U);
+  EXPECT_EQ(again.maxEpisodeId(), 3U);
+  EXPECT_TRUE(again.recoveryReport().empty());
+}
+
+TEST_F(ReplayBufferTest, ACutFromTheFirstEpisodeEmptiesBothLogs) {
+  {
+    ReplayBuffer run(options());
+    storeRun(&run);
+  }
+  ReplayOptions cut = options();
+  cut.cut_from_episode = 1;
+  {
+    ReplayBuffer buffer(cut);
+    EXPECT_EQ(buffer.size(), 0U);
+    EXPECT_EQ(buffer.maxEpisodeId(), 0U);
+    EXPECT_EQ(buffer.recoveryReport().back(),
+              "removed 5 demo and 120 online transition(s) of the episodes from 1 on");
+    buffer.insert({chainedStep(1, 0, true, 5)});
+  }
+  ReplayBuffer reloaded(options());
+  EXPECT_EQ(reloaded.counts().demo_transitions, 1U);
+  EXPECT_EQ(reloaded.counts().online_transitions, 0U);
+}
+
+TEST_F(ReplayBufferTest, ACutThatWouldLoseAnEarlierEpisodeIsRefusedAndRemovesNothing) {
+  {
+    // Two actors: episode 3 went on after episode 5 began. The demo log's
+    // episode 6 would be cut; the refusal must leave it too.
+    ReplayBuffer buffer(options());
+    buffer.insert({chainedStep(6, 0, true), chainedStep(6, 1, true)});
+    buffer.insert({chainedStep(3, 0, false), chainedStep(5, 0, false)});
+    buffer.insert({chainedStep(3, 1, false), chainedStep(5, 1, false)});
+  }
+  const auto before = directoryFiles(dir_);
+  ReplayOptions cut = options();
+  cut.cut_from_episode = 4;
+  try {
+    ReplayBuffer buffer(cut);
+    FAIL() << "a cut that would lose episode 3 was made";
+  } catch (const StorageError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("episode 3 was stored after episode 5, so cutting the episodes from 4 "
+                           "on would lose it; nothing was removed"),
+              std::string::npos)
+        << message;
+  }
+  EXPECT_EQ(directoryFiles(dir_), before);
+  ReplayBuffer buffer(options());
+  EXPECT_EQ(buffer.counts().demo_transitions, 2U);
+  EXPECT_EQ(buffer.counts().online_transitions, 4U);
 }
 
 TEST_F(ReplayBufferTest, CorruptionInTheMiddleIsAnErrorNamingFileAndOffset) {

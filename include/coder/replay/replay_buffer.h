@@ -26,6 +26,12 @@ struct ReplayOptions {
   int channels = 6;                       ///< expected image layout of every transition
   int height = 100;                       ///< [px]
   int width = 100;                        ///< [px]
+  /// When not 0, the transitions of every episode (demo or online) numbered
+  /// this or higher are removed from the log as the buffer opens: a run
+  /// resumed from a checkpoint gets the buffer as it stood there, whatever
+  /// a crash after it left stored. They must be the newest records of their
+  /// log (StorageError otherwise, with nothing removed).
+  std::uint32_t cut_from_episode = 0;
 };
 
 struct ReplayCounts {
@@ -48,7 +54,9 @@ struct ReplayCounts {
 class ReplayBuffer : public core::TransitionStore {
  public:
   /// Opens (and recovers) the directory. A torn tail is truncated and listed
-  /// in recoveryReport(). @throws StorageError for corrupt or foreign files.
+  /// in recoveryReport(), as is a cut (options.cut_from_episode).
+  /// @throws StorageError for corrupt or foreign files, and for a cut that
+  /// would remove transitions stored before some that it keeps.
   explicit ReplayBuffer(ReplayOptions options);
 
   /// Validates every transition first (nothing is stored if one is invalid),

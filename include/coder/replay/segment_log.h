@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,9 +34,12 @@ class SegmentLog {
   static constexpr std::size_t kRecordHeaderSize = 8;
   static constexpr std::uint32_t kMaxRecordBytes = 64U << 20;
 
-  /// Called for every intact record during open(), oldest first.
+  /// Called for every intact record during open(), oldest first. Returns
+  /// false to cut the log there: that record and every later one (for which
+  /// it must return false too) are dropped, and removed from disk by
+  /// commitCut().
   using Visitor =
-      std::function<void(std::uint64_t segment, const std::uint8_t* payload, std::size_t size)>;
+      std::function<bool(std::uint64_t segment, const std::uint8_t* payload, std::size_t size)>;
 
   /// One record's payload as pieces written back to back (no copy into one buffer).
   struct Piece {
@@ -54,7 +58,17 @@ class SegmentLog {
   /// the newest segment (a crash mid-write) is truncated and described in
   /// `report`. @throws StorageError naming file and offset for a corrupt or
   /// truncated record anywhere else, and for a header of another version.
+  /// A cut the visitor asks for leaves the files as they are until
+  /// commitCut(): the log behaves as cut already, but an error before the
+  /// commit loses nothing. @throws StorageError too when the visitor keeps a
+  /// record after one it cut.
   void open(const Visitor& visit, std::vector<std::string>* report);
+
+  /// Removes the records open() cut from disk (truncating the segment the
+  /// cut starts in, deleting every later one) and describes it in `report`.
+  /// Needed before the first append after such an open(); does nothing when
+  /// there was no cut. @return the number of records removed.
+  std::size_t commitCut(std::vector<std::string>* report);
 
   /// Appends records durably; all land in one segment (a new one is started
   /// first when the current one is full). @return that segment's number.
@@ -92,6 +106,15 @@ class SegmentLog {
   std::uint64_t current_bytes_ = 0;
   std::uint64_t disk_bytes_ = 0;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> sizes_;  // segment, bytes
+  // A cut found by open() and not yet committed: where it starts, the later
+  // segments to delete, how many records it drops.
+  struct PendingCut {
+    std::uint64_t segment = 0;
+    std::uint64_t offset = 0;
+    std::vector<std::uint64_t> later_segments;
+    std::size_t records = 0;
+  };
+  std::unique_ptr<PendingCut> cut_;
 };
 
 }  // namespace replay
