@@ -14,6 +14,11 @@
 # Queue file: one run per line, the coder_experiment arguments without
 # --run-dir; '#' starts a comment. The run's name is made of its arguments
 # (--threads left out: it changes the speed, not the experiment).
+# SIGTERM stops the queue: the runs going on stop at the end of their
+# current training episode, at a checkpoint (coder_experiment's own stop),
+# no new one starts, and the script exits 143 once they have; the same
+# command resumes them. Ctrl-C does the same (the terminal sends SIGINT to
+# the runs itself; exit 130); a second Ctrl-C ends the runs at once.
 # CODER_EXPERIMENT=<binary> replaces the workspace's coder_experiment and
 # CODER_RUNS=<dir> the runs/ directory (the tests use both).
 set -uo pipefail
@@ -39,20 +44,50 @@ threads=$((cores / jobs))
 [ "$threads" -ge 1 ] || threads=1
 mkdir -p "$runs"
 
-# One run, holding runs/<name>.lock while it goes.
+# SIGTERM goes on to each run; SIGINT from a terminal reaches them already.
+stop_signal=0
+on_stop() {
+  stop_signal=$1
+  echo "stopping: the runs going on stop at their next checkpoint; no new run starts"
+  if [ "$1" -eq 15 ]; then
+    local pid
+    for pid in $(jobs -pr); do
+      kill -TERM "$pid" 2>/dev/null
+    done
+  fi
+}
+trap 'on_stop 15' TERM
+trap 'on_stop 2' INT
+
+# One run, holding runs/<name>.lock while it goes; a SIGTERM to it goes on to
+# the run, and it waits for the run to stop.
 run_one() {
-  local name=$1 dir=$2
+  local name=$1 dir=$2 child="" stop=0 status=0
   shift 2
+  trap 'stop=1; [ -z "$child" ] || kill -TERM "$child" 2>/dev/null' TERM
   exec 9> "$dir.lock"
   if ! flock -n 9; then
     echo "skip $name (running in another queue)"
     return 0
   fi
   echo "run $name"
-  "$exe" "$@" --run-dir "$dir" < /dev/null >> "$dir.log" 2>&1 || echo "FAILED: $name (see $dir.log)"
+  "$exe" "$@" --run-dir "$dir" < /dev/null >> "$dir.log" 2>&1 &
+  child=$!
+  [ "$stop" -eq 0 ] || kill -TERM "$child" 2>/dev/null
+  wait "$child" || status=$?
+  while kill -0 "$child" 2>/dev/null; do  # the wait was cut short by the trap
+    status=0
+    wait "$child" || status=$?
+  done
+  case $status in
+    0) ;;
+    130 | 143) echo "stopped: $name, at a checkpoint (the queue again resumes it)" ;;
+    *) echo "FAILED: $name (status $status, see $dir.log)" ;;
+  esac
 }
 
 while read -r line; do
+  [ "$stop_signal" -eq 0 ] || break
   line=${line%%#*}
   [ -n "${line// }" ] || continue
   # shellcheck disable=SC2086
@@ -69,9 +104,16 @@ while read -r line; do
       *) set -- "$@" --threads "$threads" ;;
     esac
   fi
-  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do
+  while [ "$stop_signal" -eq 0 ] && [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do
     wait -n
   done
+  [ "$stop_signal" -eq 0 ] || break
   run_one "$name" "$dir" "$@" &
 done < "$queue"
-wait
+while [ -n "$(jobs -rp)" ]; do  # a wait cut short by a signal is waited again
+  wait
+done
+if [ "$stop_signal" -ne 0 ]; then
+  echo "stopped by signal $stop_signal; the same command resumes the queue"
+  exit $((128 + stop_signal))
+fi

@@ -15,7 +15,8 @@
 # evaluation and checks it against the run's log; coder_bench_replay leaves a
 # directory that is not its own alone; the benchmarks name bad input instead
 # of aborting;
-# scripts/run_experiments.sh runs a queue --jobs at a time.
+# scripts/run_experiments.sh runs a queue --jobs at a time, and SIGTERM stops
+# it at its runs' checkpoints.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -620,4 +621,44 @@ out=$(CODER_EXPERIMENT=$scratch/no_such_experiment CODER_RUNS=$qruns "$runner" "
 [ "$status" -eq 2 ] && grep -qF "no coder_experiment at $scratch/no_such_experiment (build it first)" <<<"$out" ||
   fail "runner without its binary: status $status: $out"
 echo "ok: the queue runner runs --jobs at a time, skips finished runs, refuses bad input"
-echo "14 passed, 0 failed"
+# SIGTERM to the queue runner stops the runs going on (a stand-in that stops
+# as coder_experiment does, status 143) and starts no more; a run that fails
+# otherwise is reported with its status.
+stopper=$scratch/stopping_experiment.sh
+cat > "$stopper" <<'FAKE'
+#!/usr/bin/env bash
+trap 'echo "$*" >> "$CODER_RUNS/stops.txt"; exit 143' TERM
+echo "$*" >> "$CODER_RUNS/calls.txt"
+case "$*" in *"--seed 9"*) exit 3 ;; esac
+for _ in $(seq 1 600); do sleep 0.1; done
+FAKE
+chmod +x "$stopper"
+sruns=$scratch/stopped_queue_runs
+mkdir -p "$sruns"
+printf '%s\n' "--task reach --seed 0" "--task reach --seed 1" "--task reach --seed 2" > "$queue"
+CODER_EXPERIMENT=$stopper CODER_RUNS=$sruns "$runner" --jobs 2 "$queue" > "$sruns/out" 2>&1 &
+qpid=$!
+for _ in $(seq 1 200); do
+  [ "$(wc -l 2>/dev/null < "$sruns/calls.txt" || echo 0)" -lt 2 ] || break
+  sleep 0.05
+done
+sleep 0.2
+kill -TERM "$qpid"
+status=0
+wait "$qpid" || status=$?
+out=$(cat "$sruns/out")
+[ "$status" -eq 143 ] || fail "queue runner after SIGTERM: status $status: $out"
+[ "$(wc -l < "$sruns/stops.txt")" = 2 ] && [ "$(wc -l < "$sruns/calls.txt")" = 2 ] ||
+  fail "queue SIGTERM: runs started $(cat "$sruns/calls.txt"), stopped $(cat "$sruns/stops.txt" 2>/dev/null)"
+for seed in 0 1; do
+  grep -qx "stopped: task_reach_seed_$seed, at a checkpoint (the queue again resumes it)" <<<"$out" ||
+    fail "queue SIGTERM: seed $seed not reported stopped: $out"
+done
+grep -qx "stopped by signal 15; the same command resumes the queue" <<<"$out" ||
+  fail "queue SIGTERM: no closing line: $out"
+printf '%s\n' "--task reach --seed 9" > "$queue"
+out=$(CODER_EXPERIMENT=$stopper CODER_RUNS=$sruns "$runner" "$queue" 2>&1) || fail "queue with a failing run: $out"
+grep -qx "FAILED: task_reach_seed_9 (status 3, see $sruns/task_reach_seed_9.log)" <<<"$out" ||
+  fail "queue: a failed run not reported with its status: $out"
+echo "ok: SIGTERM stops a queue's runs at their checkpoints and starts no more"
+echo "15 passed, 0 failed"
