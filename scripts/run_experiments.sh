@@ -5,6 +5,10 @@
 # (its runs/<name>.lock held) is skipped too.
 #
 # Usage: scripts/run_experiments.sh [--jobs N] <queue file>
+#        scripts/run_experiments.sh --status <queue file>
+#   --status  prints where each run of the queue stands (done with its final
+#             and best-policy success, running or stopped at a checkpoint
+#             with its last evaluation, not started) and starts nothing
 #   --jobs N  N runs at a time (default 1, with the config's threads); with
 #             N > 1 each gets --threads max(1, cores / N) unless its line sets
 #             --threads. On the 2-core
@@ -28,9 +32,13 @@ export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=${CODER_EXPERIMENT:-$root/catkin_ws/devel/lib/coder/coder_experiment}
 runs=${CODER_RUNS:-$root/runs}
-usage="usage: run_experiments.sh [--jobs N] <queue file>"
+usage="usage: run_experiments.sh [--jobs N] <queue file> | --status <queue file>"
 jobs=1
-if [ "${1:-}" = "--jobs" ]; then
+status_only=0
+if [ "${1:-}" = "--status" ]; then
+  status_only=1
+  shift
+elif [ "${1:-}" = "--jobs" ]; then
   jobs=${2:-}
   shift 2 || true
 fi
@@ -38,6 +46,58 @@ fi
 queue=${1:-}
 if [ -z "$queue" ] || [ $# -ne 1 ]; then echo "$usage" >&2; exit 2; fi
 [ -f "$queue" ] || { echo "run_experiments.sh: no queue file $queue" >&2; exit 2; }
+
+# A queue line's run name: its arguments without --threads (it changes the
+# speed, not the experiment), joined by '_'.
+run_name() {
+  echo "$1" | sed -e 's/--threads \+[0-9]\+//' -e 's/--//g' -e 's/^ \+//' -e 's/ \+$//' -e 's/ \+/_/g'
+}
+
+# The value of `key: value` in a YAML-like file ("?" when it is not there).
+field() {
+  local v
+  v=$(sed -n "s/^$2: //p" "$1" 2>/dev/null | head -1)
+  echo "${v:-?}"
+}
+
+# One line per run of the queue: where it stands.
+print_status() {
+  local line name dir episodes state last at
+  while read -r line; do
+    line=${line%%#*}
+    [ -n "${line// }" ] || continue
+    name=$(run_name "$line")
+    dir=$runs/$name
+    episodes=$(sed -n 's/.*--episodes \+\([0-9]\+\).*/\1/p' <<<"$line")
+    if [ -f "$dir/summary.yaml" ]; then
+      state="done: $(field "$dir/summary.yaml" final_successes)/$(field "$dir/summary.yaml" final_episodes) final"
+      if [ "$(field "$dir/summary.yaml" best_policy_final_successes)" != "?" ] &&
+        [ "$(field "$dir/summary.yaml" best_policy_final_successes)" -ge 0 ]; then
+        state+=", best policy (after $(field "$dir/summary.yaml" best_policy_episode) episodes) $(field "$dir/summary.yaml" best_policy_final_successes)/$(field "$dir/summary.yaml" final_episodes)"
+      fi
+      state+=", $(field "$dir/summary.yaml" wall_time | cut -d. -f1) s"
+    elif [ -f "$dir/loop_state.txt" ]; then
+      if (exec 8>> "$dir.lock" && flock -n 8); then
+        state="stopped"
+      else
+        state="running"
+      fi
+      at=$(awk -F, '$1 == "train" { n = $2 } END { print n + 0 }' "$dir/episodes.csv" 2>/dev/null)
+      state+=", training episode ${at:-0} of ${episodes:-?} logged, checkpoint after $(sed -n 's/^episode //p' "$dir/loop_state.txt")"
+      last=$(awk -F, 'NR > 1 && $5 == 0 { row = $1 " " $2 "/" $3 } END { print row }' "$dir/evals.csv" 2>/dev/null)
+      [ -z "$last" ] || state+=", last evaluation after ${last% *} episodes ${last#* }"
+    elif [ -d "$dir" ]; then
+      state="started, no checkpoint yet"
+    else
+      state="not started"
+    fi
+    echo "$name: $state"
+  done < "$queue"
+}
+if [ "$status_only" -eq 1 ]; then
+  print_status
+  exit 0
+fi
 [ -x "$exe" ] || { echo "run_experiments.sh: no coder_experiment at $exe (build it first)" >&2; exit 2; }
 cores=$(nproc)
 threads=$((cores / jobs))
@@ -92,7 +152,7 @@ while read -r line; do
   [ -n "${line// }" ] || continue
   # shellcheck disable=SC2086
   set -- $line
-  name=$(echo "$line" | sed -e 's/--threads \+[0-9]\+//' -e 's/--//g' -e 's/^ \+//' -e 's/ \+$//' -e 's/ \+/_/g')
+  name=$(run_name "$line")
   dir=$runs/$name
   if [ -f "$dir/summary.yaml" ]; then
     echo "skip $name (finished)"

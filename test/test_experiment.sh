@@ -15,8 +15,8 @@
 # evaluation and checks it against the run's log; coder_bench_replay leaves a
 # directory that is not its own alone; the benchmarks name bad input instead
 # of aborting;
-# scripts/run_experiments.sh runs a queue --jobs at a time, and SIGTERM stops
-# it at its runs' checkpoints.
+# scripts/run_experiments.sh runs a queue --jobs at a time, SIGTERM stops it
+# at its runs' checkpoints, and --status says where its runs stand.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -661,4 +661,28 @@ out=$(CODER_EXPERIMENT=$stopper CODER_RUNS=$sruns "$runner" "$queue" 2>&1) || fa
 grep -qx "FAILED: task_reach_seed_9 (status 3, see $sruns/task_reach_seed_9.log)" <<<"$out" ||
   fail "queue: a failed run not reported with its status: $out"
 echo "ok: SIGTERM stops a queue's runs at their checkpoints and starts no more"
-echo "15 passed, 0 failed"
+# --status says where each run of a queue stands and starts nothing.
+truns=$scratch/status_runs
+mkdir -p "$truns"/task_reach_seed_{0,1,2}_episodes_80 "$truns/task_reach_seed_3"
+printf '%s\n' "final_successes: 27" "final_episodes: 30" "wall_time: 5000.7" \
+  "best_policy_episode: 70" "best_policy_final_successes: 28" > "$truns/task_reach_seed_0_episodes_80/summary.yaml"
+for seed in 1 2; do
+  printf 'episode 35\nenv_steps 2250\n' > "$truns/task_reach_seed_${seed}_episodes_80/loop_state.txt"
+  printf 'kind,index,success\ntrain,35,0\ntrain,36,1\n' > "$truns/task_reach_seed_${seed}_episodes_80/episodes.csv"
+  printf 'after_episode,successes,episodes,rate,final\n20,1,10,0.1,0\n30,6,10,0.6,0\n' \
+    > "$truns/task_reach_seed_${seed}_episodes_80/evals.csv"
+done
+printf '%s\n' "--task reach --seed 0 --episodes 80" "--task reach --seed 1 --episodes 80" \
+  "--task reach --seed 2 --episodes 80 --threads 1" "--task reach --seed 3" "--task reach --seed 4" > "$queue"
+exec 7> "$truns/task_reach_seed_2_episodes_80.lock"
+flock 7
+out=$(CODER_EXPERIMENT=$fake CODER_RUNS=$truns "$runner" --status "$queue" 2>&1) || fail "queue --status: $out"
+exec 7>&-
+[ "$out" = "task_reach_seed_0_episodes_80: done: 27/30 final, best policy (after 70 episodes) 28/30, 5000 s
+task_reach_seed_1_episodes_80: stopped, training episode 36 of 80 logged, checkpoint after 35, last evaluation after 30 episodes 6/10
+task_reach_seed_2_episodes_80: running, training episode 36 of 80 logged, checkpoint after 35, last evaluation after 30 episodes 6/10
+task_reach_seed_3: started, no checkpoint yet
+task_reach_seed_4: not started" ] || fail "queue --status: $out"
+[ ! -e "$truns/calls.txt" ] || fail "queue --status started a run"
+echo "ok: the queue runner's --status says where each run stands"
+echo "16 passed, 0 failed"
