@@ -124,7 +124,9 @@ trap 'on_stop 2' INT
 run_one() {
   local name=$1 dir=$2 child="" stop=0 status=0
   shift 2
-  trap 'stop=1; [ -z "$child" ] || kill -TERM "$child" 2>/dev/null' TERM
+  # Once only: a second signal would end the run at once, and this shell can
+  # get SIGTERM twice (from the queue and from a `pkill -f` that matches it).
+  trap '[ "$stop" -eq 1 ] || { stop=1; [ -z "$child" ] || kill -TERM "$child" 2>/dev/null; }' TERM
   exec 9> "$dir.lock"
   if ! flock -n 9; then
     echo "skip $name (running in another queue)"
