@@ -114,30 +114,26 @@ ReplayBuffer::ReplayBuffer(ReplayOptions options)
     throw InvalidInput("replay demo_fraction: " + std::to_string(options_.demo_fraction) +
                        " is outside [0, 1]");
   }
-  // Transitions the cut removes, per log, and the first of them: any
-  // transition after it must go too.
-  struct Cut {
-    std::size_t transitions = 0;
-    std::uint32_t first_episode = 0;
-  };
-  Cut cuts[2];
-  auto visitor = [this](const std::string& log, Cut* cut) {
+  // Per log, the first episode the cut removes a transition of (0: none
+  // yet): any transition after it must go too.
+  std::uint32_t first_cut[2] = {0, 0};
+  auto visitor = [this](const std::string& log, std::uint32_t* cut) {
     return [this, log, cut](std::uint64_t segment, const std::uint8_t* payload, std::size_t size) {
       bool continues = false;
       if (options_.cut_from_episode > 0 && size >= kFixedBytes) {
         const auto episode = get<std::uint32_t>(payload + 8);
         if (episode >= options_.cut_from_episode) {
-          if (cut->transitions++ == 0) {
-            cut->first_episode = episode;
+          if (*cut == 0) {
+            *cut = episode;
           }
           return false;
         }
-        if (cut->transitions > 0) {
-          throw StorageError(
-              log + " segment " + std::to_string(segment) + ": episode " + std::to_string(episode) +
-              " was stored after episode " + std::to_string(cut->first_episode) +
-              ", so cutting the episodes from " + std::to_string(options_.cut_from_episode) +
-              " on would lose it; nothing was removed");
+        if (*cut != 0) {
+          throw StorageError(log + " segment " + std::to_string(segment) + ": episode " +
+                             std::to_string(episode) + " was stored after episode " +
+                             std::to_string(*cut) + ", so cutting the episodes from " +
+                             std::to_string(options_.cut_from_episode) +
+                             " on would lose it; nothing was removed");
         }
       }
       core::Transition t = decode(payload, size, &continues);
@@ -158,15 +154,15 @@ ReplayBuffer::ReplayBuffer(ReplayOptions options)
       return true;
     };
   };
-  demo_log_.open(visitor(demo_log_.segmentPath(0), &cuts[0]), &report_);
-  online_log_.open(visitor(online_log_.segmentPath(0), &cuts[1]), &report_);
+  demo_log_.open(visitor(demo_log_.segmentPath(0), &first_cut[0]), &report_);
+  online_log_.open(visitor(online_log_.segmentPath(0), &first_cut[1]), &report_);
   // Both logs were read without an error: only now does the cut touch a file.
-  demo_log_.commitCut(&report_);
-  online_log_.commitCut(&report_);
-  if (cuts[0].transitions + cuts[1].transitions > 0) {
-    report_.push_back("removed " + std::to_string(cuts[0].transitions) + " demo and " +
-                      std::to_string(cuts[1].transitions) +
-                      " online transition(s) of the episodes from " +
+  // One record holds one transition.
+  const std::size_t demo_cut = demo_log_.commitCut(&report_);
+  const std::size_t online_cut = online_log_.commitCut(&report_);
+  if (demo_cut + online_cut > 0) {
+    report_.push_back("removed " + std::to_string(demo_cut) + " demo and " +
+                      std::to_string(online_cut) + " online transition(s) of the episodes from " +
                       std::to_string(options_.cut_from_episode) + " on");
   }
   evict();

@@ -64,6 +64,7 @@
 namespace {
 
 using coder::core::LoopState;
+using coder::core::Metrics;
 
 // The signal that asked the run to stop; 0 while none has.
 volatile std::sig_atomic_t g_stop_signal = 0;
@@ -80,7 +81,6 @@ void installStopHandlers() {
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }
-using coder::core::Metrics;
 
 // A number in the config that one run may set from the command line: its
 // option, the suffix it adds to the default run directory's name, the range
