@@ -184,6 +184,18 @@ awk -F, 'NR > 2 && $1 <= last { exit 1 } { last = $1 }' "$dir/train.csv" ||
   fail "resume: train.csv updates not increasing"
 echo "ok: resumed after SIGKILL"
 
+# Fails unless the run in $1 logged what $scratch/straight did: the same
+# episodes, returns, evaluations and losses (wall times aside). $2 says how
+# the run in $1 was interrupted.
+same_rows_as_straight() {
+  local cols log fields
+  for cols in "episodes.csv 1-5,7,8" "evals.csv 1-6" "train.csv 1-7,9,10"; do
+    read -r log fields <<<"$cols"
+    cmp -s <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$1/$log") ||
+      fail "$2: $log differs from the uninterrupted run's: $(diff <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$1/$log") | head -4)"
+  done
+}
+
 # SIGTERM stops a run at the end of its training episode, at a checkpoint;
 # resumed, it goes on exactly as the same run without a stop: the same
 # episodes, returns, evaluations and losses (wall times aside).
@@ -204,11 +216,7 @@ wait "$pid" || status=$?
 [ ! -e "$dir/summary.yaml" ] || fail "SIGTERM: the stopped run wrote summary.yaml"
 "$exe" "${exact[@]}" --run-dir "$dir" > "$dir.resumed.log" 2>&1 ||
   { cat "$dir.resumed.log"; fail "run stopped by SIGTERM did not resume"; }
-for cols in "episodes.csv 1-5,7,8" "evals.csv 1-6" "train.csv 1-7,9,10"; do
-  read -r log fields <<<"$cols"
-  cmp -s <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") ||
-    fail "stopped and resumed: $log differs from the uninterrupted run's: $(diff <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") | head -4)"
-done
+same_rows_as_straight "$dir" "stopped and resumed"
 echo "ok: a run stopped by SIGTERM resumes exactly as if it had not stopped"
 
 # SIGKILL after a checkpoint, with the transitions of the next episode
@@ -226,11 +234,7 @@ grep -q '^episode 2$' "$dir/loop_state.txt" ||
   { cat "$dir.resumed.log"; fail "run killed by SIGKILL did not resume"; }
 grep -qE "^replay recovery: removed 0 demo and [1-9][0-9]* online transition\(s\) of the episodes from [0-9]+ on$" \
   "$dir.resumed.log" || fail "SIGKILL: no transitions cut from the replay: $(head -5 "$dir.resumed.log")"
-for cols in "episodes.csv 1-5,7,8" "evals.csv 1-6" "train.csv 1-7,9,10"; do
-  read -r log fields <<<"$cols"
-  cmp -s <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") ||
-    fail "killed and resumed: $log differs from the uninterrupted run's: $(diff <(cut -d, -f"$fields" "$scratch/straight/$log") <(cut -d, -f"$fields" "$dir/$log") | head -4)"
-done
+same_rows_as_straight "$dir" "killed and resumed"
 echo "ok: a run killed after a checkpoint resumes exactly as if it had not stopped"
 
 # A finished run given more episodes trains on from its checkpoint (no demos
