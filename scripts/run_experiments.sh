@@ -53,29 +53,36 @@ run_name() {
   echo "$1" | sed -e 's/--threads \+[0-9]\+//' -e 's/--//g' -e 's/^ \+//' -e 's/ \+$//' -e 's/ \+/_/g'
 }
 
-# The value of `key: value` in a YAML-like file ("?" when it is not there).
+# The queue's runs, one argument list a line: comments and blank lines gone.
+queue_lines() {
+  local line
+  while read -r line; do
+    line=${line%%#*}
+    [ -z "${line// }" ] || echo "$line"
+  done < "$queue"
+}
+
+# The value of `key: value` in summary.yaml text $1 ("?" when it is not there).
 field() {
   local v
-  v=$(sed -n "s/^$2: //p" "$1" 2>/dev/null | head -1)
+  v=$(sed -n "s/^$2: //p" <<<"$1" | head -1)
   echo "${v:-?}"
 }
 
 # One line per run of the queue: where it stands.
 print_status() {
-  local line name dir episodes state last at
+  local line dir episodes state last at summary best
   while read -r line; do
-    line=${line%%#*}
-    [ -n "${line// }" ] || continue
-    name=$(run_name "$line")
-    dir=$runs/$name
+    dir=$runs/$(run_name "$line")
     episodes=$(sed -n 's/.*--episodes \+\([0-9]\+\).*/\1/p' <<<"$line")
     if [ -f "$dir/summary.yaml" ]; then
-      state="done: $(field "$dir/summary.yaml" final_successes)/$(field "$dir/summary.yaml" final_episodes) final"
-      if [ "$(field "$dir/summary.yaml" best_policy_final_successes)" != "?" ] &&
-        [ "$(field "$dir/summary.yaml" best_policy_final_successes)" -ge 0 ]; then
-        state+=", best policy (after $(field "$dir/summary.yaml" best_policy_episode) episodes) $(field "$dir/summary.yaml" best_policy_final_successes)/$(field "$dir/summary.yaml" final_episodes)"
+      summary=$(cat "$dir/summary.yaml")
+      state="done: $(field "$summary" final_successes)/$(field "$summary" final_episodes) final"
+      best=$(field "$summary" best_policy_final_successes)
+      if [ "$best" != "?" ] && [ "$best" -ge 0 ]; then
+        state+=", best policy (after $(field "$summary" best_policy_episode) episodes) $best/$(field "$summary" final_episodes)"
       fi
-      state+=", $(field "$dir/summary.yaml" wall_time | cut -d. -f1) s"
+      state+=", $(field "$summary" wall_time | cut -d. -f1) s"
     elif [ -f "$dir/loop_state.txt" ]; then
       if (exec 8>> "$dir.lock" && flock -n 8); then
         state="stopped"
@@ -91,8 +98,8 @@ print_status() {
     else
       state="not started"
     fi
-    echo "$name: $state"
-  done < "$queue"
+    echo "$(basename "$dir"): $state"
+  done < <(queue_lines)
 }
 if [ "$status_only" -eq 1 ]; then
   print_status
@@ -150,8 +157,6 @@ run_one() {
 
 while read -r line; do
   [ "$stop_signal" -eq 0 ] || break
-  line=${line%%#*}
-  [ -n "${line// }" ] || continue
   # shellcheck disable=SC2086
   set -- $line
   name=$(run_name "$line")
@@ -171,7 +176,7 @@ while read -r line; do
   done
   [ "$stop_signal" -eq 0 ] || break
   run_one "$name" "$dir" "$@" &
-done < "$queue"
+done < <(queue_lines)
 while [ -n "$(jobs -rp)" ]; do  # a wait cut short by a signal is waited again
   wait
 done
