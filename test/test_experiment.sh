@@ -16,7 +16,8 @@
 # directory that is not its own alone; the benchmarks name bad input instead
 # of aborting;
 # scripts/run_experiments.sh runs a queue --jobs at a time, SIGTERM stops it
-# at its runs' checkpoints, and --status says where its runs stand.
+# at its runs' checkpoints (a run gets it once, however often the runner is
+# told), and --status says where its runs stand.
 # Usage: test_experiment.sh <coder_experiment binary> <source dir> <scratch dir>
 set -euo pipefail
 exe=$1
@@ -665,6 +666,50 @@ out=$(CODER_EXPERIMENT=$stopper CODER_RUNS=$sruns "$runner" "$queue" 2>&1) || fa
 grep -qx "FAILED: task_reach_seed_9 (status 3, see $sruns/task_reach_seed_9.log)" <<<"$out" ||
   fail "queue: a failed run not reported with its status: $out"
 echo "ok: SIGTERM stops a queue's runs at their checkpoints and starts no more"
+# A run gets SIGTERM once however often its runner is told to stop: a second
+# one would end coder_experiment at once instead of at its checkpoint. The
+# stand-in counts the signals that reach it and stops 1.5 s after the first;
+# the runner and the run's own shell get TERM together (as from `pkill -f
+# run_experiments.sh`), and the run's shell once more 0.5 s later.
+counter=$scratch/counting_experiment.py
+cat > "$counter" <<'FAKE'
+#!/usr/bin/python3
+import os, signal, sys, time
+runs = os.environ["CODER_RUNS"]
+first = []
+def on_term(signum, frame):
+    with open(os.path.join(runs, "terms.txt"), "a") as f:
+        f.write("TERM\n")
+    first.append(time.monotonic())
+signal.signal(signal.SIGTERM, on_term)
+with open(os.path.join(runs, "parent.txt"), "w") as f:
+    f.write("%d\n" % os.getppid())
+for _ in range(600):
+    time.sleep(0.05)
+    if first and time.monotonic() - first[0] > 1.5:
+        sys.exit(143)
+sys.exit(1)
+FAKE
+chmod +x "$counter"
+cruns=$scratch/counted_queue_runs
+mkdir -p "$cruns"
+printf '%s\n' "--task reach --seed 0" > "$queue"
+CODER_EXPERIMENT=$counter CODER_RUNS=$cruns "$runner" "$queue" > "$cruns/out" 2>&1 &
+qpid=$!
+for _ in $(seq 1 200); do
+  [ -s "$cruns/parent.txt" ] && break
+  sleep 0.05
+done
+sleep 0.2
+shell=$(cat "$cruns/parent.txt")
+kill -TERM "$qpid" "$shell"
+sleep 0.5
+kill -TERM "$shell" 2>/dev/null
+status=0
+wait "$qpid" || status=$?
+[ "$status" -eq 143 ] && [ "$(grep -c TERM "$cruns/terms.txt")" = 1 ] ||
+  fail "queue told to stop three times: status $status, the run got $(grep -c TERM "$cruns/terms.txt") SIGTERM(s): $(cat "$cruns/out")"
+echo "ok: a run gets SIGTERM once however often its queue runner is told to stop"
 # --status says where each run of a queue stands and starts nothing.
 truns=$scratch/status_runs
 mkdir -p "$truns"/task_reach_seed_{0,1,2}_episodes_80 "$truns/task_reach_seed_3"
