@@ -53,6 +53,8 @@ sac:
   critic_loss_window: 1000 # [updates]
   critic_target_max: 0     # cap on the critic's TD target, 0 = none; a reward of at most 1 per
                            # step returns at most 1 / (1 - discount) = 100 (never acted on move: docs/RESULTS.md)
+  actor_bc_weight: 0       # Q-filtered cloning of the batch's actions in the actor's loss, 0 = none
+                           # (SAC's own loss, as the paper); a probe on move (docs/RESULTS.md)
 
 pretrain:
   enabled: true

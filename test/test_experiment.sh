@@ -76,10 +76,11 @@ done
 for method in coder rad bc; do
   dir=$scratch/$method
   # The CoDER run also overrides the critic's learning rate, target rate and
-  # target bound and the actor's learning rate.
+  # target bound, the actor's learning rate and its cloning term.
   overrides=()
   [ "$method" != coder ] ||
-    overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50)
+    overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
+      --actor-bc-weight 0.4)
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
@@ -96,12 +97,18 @@ done
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
 [ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
 # train.csv gives both entropies; the squashed policy's is the lower.
-head -1 "$scratch/coder/train.csv" | grep -q ",entropy,.*,policy_entropy,max_target$" ||
-  fail "coder: train.csv lacks policy_entropy or max_target: $(head -1 "$scratch/coder/train.csv")"
+head -1 "$scratch/coder/train.csv" | grep -q ",entropy,.*,policy_entropy,max_target,actor_bc_share$" ||
+  fail "coder: train.csv lacks policy_entropy, max_target or actor_bc_share: $(head -1 "$scratch/coder/train.csv")"
 awk -F, 'NR > 1 && !($9 + 0 == $9 && $9 < $5) { bad = 1 } END { exit bad || NR < 2 }' \
   "$scratch/coder/train.csv" || fail "coder: policy_entropy not a number below entropy in train.csv"
 awk -F, 'NR > 1 && !($10 + 0 == $10) { bad = 1 } END { exit bad || NR < 2 }' \
   "$scratch/coder/train.csv" || fail "coder: max_target not a number in train.csv"
+# With the cloning term each row gives the share of the batch it cloned; RAD
+# runs without it.
+awk -F, 'NR > 1 && !($11 + 0 == $11 && $11 >= 0 && $11 <= 1) { bad = 1 } END { exit bad || NR < 2 }' \
+  "$scratch/coder/train.csv" || fail "coder: actor_bc_share not a share in train.csv"
+awk -F, 'NR > 1 && $11 != "nan" { bad = 1 } END { exit bad || NR < 2 }' "$scratch/rad/train.csv" ||
+  fail "rad: train.csv gives an actor_bc_share without the cloning term"
 grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_tau: 0.02$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_lr: 0.001$" "$scratch/rad/summary.yaml" &&
@@ -109,7 +116,9 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_lr: 0.0002$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_lr: 0.001$" "$scratch/rad/summary.yaml" &&
   grep -q "^critic_target_max: 50$" "$scratch/coder/summary.yaml" &&
-  grep -q "^critic_target_max: 0$" "$scratch/rad/summary.yaml" ||
+  grep -q "^critic_target_max: 0$" "$scratch/rad/summary.yaml" &&
+  grep -q "^actor_bc_weight: 0.4$" "$scratch/coder/summary.yaml" &&
+  grep -q "^actor_bc_weight: 0$" "$scratch/rad/summary.yaml" ||
   fail "summary.yaml does not give the critic and actor settings in effect"
 # Without --run-dir a run is named after its task, method, demos, precision
 # and overrides, the overrides in a fixed order whatever the command line's

@@ -326,6 +326,22 @@ Metrics SacAgent::update(const Batch& batch) {
     const torch::Tensor zd = m.critic_proj->forward(hd);
     const torch::Tensor q = torch::min(m.q1->forward(zd, out.pi), m.q2->forward(zd, out.pi));
     actor_loss = (m.alpha().detach() * out.log_pi - q).mean();
+    if (m.cfg.sac.actor_bc_weight > 0.0) {
+      // Q-filtered cloning: only the batch actions the critic rates above the
+      // policy's own deterministic action pull the actor's mean toward them.
+      torch::Tensor filter;
+      {
+        torch::NoGradGuard no_grad;
+        const torch::Tensor q_batch =
+            torch::min(m.q1->forward(zd, action), m.q2->forward(zd, action));
+        const torch::Tensor mu = out.mu.detach();
+        const torch::Tensor q_mu = torch::min(m.q1->forward(zd, mu), m.q2->forward(zd, mu));
+        filter = (q_batch > q_mu).to(torch::kFloat);
+      }
+      const torch::Tensor cloning = (filter * (out.mu - action).pow(2).sum(1, true)).mean();
+      actor_loss = actor_loss + m.cfg.sac.actor_bc_weight * q.detach().abs().mean() * cloning;
+      metrics["actor_bc_share"] = filter.mean().item<double>();
+    }
     alpha_loss = (m.alpha() * (-out.log_pi - m.target_entropy).detach()).mean();
     // The Gaussian's entropy before tanh, and the squashed policy's, -E[log pi]
     // over the batch (one sample per state), which the temperature steers

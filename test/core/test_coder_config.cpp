@@ -44,6 +44,7 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(c.sac.critic_loss_alarm, d.sac.critic_loss_alarm);
   EXPECT_EQ(c.sac.critic_loss_window, d.sac.critic_loss_window);
   EXPECT_DOUBLE_EQ(c.sac.critic_target_max, d.sac.critic_target_max);
+  EXPECT_DOUBLE_EQ(c.sac.actor_bc_weight, d.sac.actor_bc_weight);
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {
@@ -59,6 +60,8 @@ TEST(CoderConfig, RejectsOutOfRangeValues) {
   EXPECT_NE(errorOf("sac:\n  critic_loss_window: 0\n").find("key 'sac.critic_loss_window'"),
             std::string::npos);
   EXPECT_NE(errorOf("sac:\n  critic_target_max: -100\n").find("key 'sac.critic_target_max'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("sac:\n  actor_bc_weight: -0.4\n").find("key 'sac.actor_bc_weight'"),
             std::string::npos);
   EXPECT_NE(errorOf("device: gpu\n").find("not one of: cpu, cuda"), std::string::npos);
   EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16, auto"), std::string::npos);

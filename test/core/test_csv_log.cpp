@@ -145,9 +145,9 @@ TEST(Metric, IsTheValueOfItsKeyOrNanWhenTheMetricsLackIt) {
 // train.csv rows, as the learner node and coder_experiment both write them:
 // one field per column, each metric under its own name, nan for a missing one.
 TEST(TrainLogRow, PutsEachMetricUnderItsColumnAndNanForAMissingOne) {
-  const Metrics m{{"critic_loss", 0.5},  {"actor_loss", -3.25}, {"alpha", 0.08},
-                  {"entropy", 4.5},      {"mean_q", 12},        {"policy_entropy", -1.5},
-                  {"max_target", 101.25}};
+  const Metrics m{{"critic_loss", 0.5},   {"actor_loss", -3.25},   {"alpha", 0.08},
+                  {"entropy", 4.5},       {"mean_q", 12},          {"policy_entropy", -1.5},
+                  {"max_target", 101.25}, {"actor_bc_share", 0.25}};
   const std::string row = trainLogRow(400, m, 61.5);
   ASSERT_FALSE(row.empty());
   EXPECT_EQ(row.back(), '\n');
@@ -155,10 +155,10 @@ TEST(TrainLogRow, PutsEachMetricUnderItsColumnAndNanForAMissingOne) {
   const std::vector<std::string> values = fields(row.substr(0, row.size() - 1));
   ASSERT_EQ(values.size(), names.size()) << row;
   const std::map<std::string, std::string> expected{
-      {"updates", "400"},      {"critic_loss", "0.5"}, {"actor_loss", "-3.25"},
-      {"alpha", "0.08"},       {"entropy", "4.5"},     {"mean_q", "12"},
-      {"bc_loss", "nan"},      {"elapsed", "61.5"},    {"policy_entropy", "-1.5"},
-      {"max_target", "101.25"}};
+      {"updates", "400"},       {"critic_loss", "0.5"},    {"actor_loss", "-3.25"},
+      {"alpha", "0.08"},        {"entropy", "4.5"},        {"mean_q", "12"},
+      {"bc_loss", "nan"},       {"elapsed", "61.5"},       {"policy_entropy", "-1.5"},
+      {"max_target", "101.25"}, {"actor_bc_share", "0.25"}};
   for (std::size_t i = 0; i < names.size(); ++i) {
     ASSERT_TRUE(expected.count(names[i])) << "a column this test does not know: " << names[i];
     EXPECT_EQ(values[i], expected.at(names[i])) << "column " << names[i];

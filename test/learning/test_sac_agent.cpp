@@ -2,6 +2,7 @@
 #include <torch/serialize/input-archive.h>
 #include <torch/serialize/output-archive.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -451,6 +452,77 @@ TEST_F(SacAgentTest, CriticTargetMaxBoundsWhatTheCriticLearns) {
   EXPECT_NEAR(learned(0.0), 1.0, 0.15);
   EXPECT_NEAR(learned(0.4), 0.4, 0.1);
   EXPECT_NEAR(learned(5.0), 1.0, 0.15);  // a bound above every target changes nothing
+}
+
+TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) {
+  // Every transition of the batch takes one action and is paid 1: the critic
+  // values it, so the cloning term pulls the actor's mean onto it; without the
+  // term the actor climbs the critic elsewhere.
+  const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
+  auto farthest = [&](double weight) {
+    core::CoderConfig c = tinyConfig(9);
+    c.sac.actor_bc_weight = weight;
+    SacAgent agent(c);
+    DotBandit task(32, 9);
+    double share = 0.0;
+    for (int i = 0; i < 300; ++i) {
+      Batch b = task.batch(32);
+      for (int k = 0; k < b.size; ++k) {
+        std::copy(taught.begin(), taught.end(), b.actions.begin() + 4 * k);
+      }
+      b.rewards.assign(b.rewards.size(), 1.0F);
+      const core::Metrics m = agent.update(b);
+      if (i % 2 == 0) {  // actor steps
+        share = core::metric(m, "actor_bc_share");
+      }
+    }
+    if (weight == 0.0) {
+      EXPECT_TRUE(std::isnan(share)) << "no cloning, no share";
+    }
+    float worst = 0.0F;
+    for (int i = 0; i < 10; ++i) {
+      const auto a = agent.act(task.frame(i % 2 == 0), true);
+      for (int d = 0; d < 4; ++d) {
+        worst = std::max(worst, std::abs(a[d] - taught[d]));
+      }
+    }
+    return worst;
+  };
+  const float cloned = farthest(0.4);
+  const float own = farthest(0.0);
+  EXPECT_LT(cloned, 0.25F);  // 0.14 measured; 0.65 without the term
+  EXPECT_GT(own, 0.3F);
+
+  // On the bandit (random actions, paid where they point at the dot) the term
+  // leaves the learning to SAC, and a batch of actions that point away from
+  // the dot, which the trained critic rates below the policy's, is not cloned.
+  core::CoderConfig c = tinyConfig(1);
+  c.sac.actor_bc_weight = 0.4;
+  SacAgent agent(c);
+  DotBandit task(32, 5);
+  for (int i = 0; i < 400; ++i) {
+    agent.update(task.batch(32));
+  }
+  int correct = 0;
+  for (int i = 0; i < 20; ++i) {
+    const bool r = i % 2 == 0;
+    correct += (agent.act(task.frame(r), true)[0] > 0.0F) == r ? 1 : 0;
+  }
+  EXPECT_GE(correct, 19);
+  Batch away = task.batch(32);
+  for (int k = 0; k < away.size; ++k) {
+    float& dx = away.actions[4 * k];
+    if ((dx > 0.0F) == (away.rewards[k] > 0.5F)) {  // the dot is to the right
+      dx = -std::abs(dx);
+    } else {
+      dx = std::abs(dx);
+    }
+    away.rewards[k] = 0.0F;
+  }
+  if (agent.updates() % 2 != 0) {
+    agent.update(task.batch(32));
+  }
+  EXPECT_LT(core::metric(agent.update(away), "actor_bc_share"), 0.1);
 }
 
 TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {

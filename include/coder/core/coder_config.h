@@ -59,6 +59,14 @@ struct SacConfig {
   /// critic's own overestimate fed back; bounding it (as HER's clipped returns
   /// do) keeps one such value from spreading through the bootstrap.
   double critic_target_max = 0.0;
+  /// Weight of a Q-filtered behaviour-cloning term in the actor's loss, 0 =
+  /// none (SAC's own actor loss, as the paper). For each batch transition
+  /// whose action the critic (min of both heads) rates above the policy's
+  /// deterministic action, the actor's mean is pulled toward that action:
+  /// loss += weight * mean|Q| * mean(filter * |mu - a|^2). The filter keeps
+  /// the actor from copying actions its critic values less than its own, and
+  /// the factor mean|Q| keeps the term's share as the critic's scale grows.
+  double actor_bc_weight = 0.0;
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;

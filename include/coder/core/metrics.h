@@ -20,7 +20,7 @@ double metric(const Metrics& metrics, const char* key);
 /// the end (CsvLog gives an older log "nan" in them).
 constexpr const char* kTrainLogColumns =
     "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy,"
-    "max_target";
+    "max_target,actor_bc_share";
 
 /// One train.csv row, newline included: each of kTrainLogColumns in its
 /// order, `updates` and `elapsed` [s] from the arguments, every other column

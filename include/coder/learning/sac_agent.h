@@ -48,7 +48,9 @@ class SacAgent : public core::Agent {
   /// largest TD target before sac.critic_target_max caps it), and on actor steps
   /// actor_loss, alpha, alpha_loss, entropy (of the Gaussian before tanh) and
   /// policy_entropy (-E[log pi] of the squashed policy over the batch: what
-  /// the temperature steers towards -|A|; below entropy in expectation).
+  /// the temperature steers towards -|A|; below entropy in expectation),
+  /// and with sac.actor_bc_weight actor_bc_share (the share of the batch whose
+  /// action the critic rates above the policy's, which the actor is cloned to).
   /// @throws InvalidInput when the batch is malformed or holds NaN/inf, or a
   ///         loss is not finite; the weights are then left untouched.
   Metrics update(const Batch& batch) override;
