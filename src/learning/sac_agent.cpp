@@ -332,8 +332,8 @@ Metrics SacAgent::update(const Batch& batch) {
       torch::Tensor filter;
       {
         torch::NoGradGuard no_grad;
-        const torch::Tensor q_batch =
-            torch::min(m.q1->forward(zd, action), m.q2->forward(zd, action));
+        // The critic's own values of the batch actions, from its loss above.
+        const torch::Tensor q_batch = torch::min(current_q1, current_q2).detach();
         const torch::Tensor mu = out.mu.detach();
         const torch::Tensor q_mu = torch::min(m.q1->forward(zd, mu), m.q2->forward(zd, mu));
         filter = (q_batch > q_mu).to(torch::kFloat);
