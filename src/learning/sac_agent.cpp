@@ -127,6 +127,15 @@ struct SacAgent::Impl {
     return net->forward(images);
   }
 
+  // Clipped double Q: the lower of the two heads' values of actions `a`
+  // in projected features `z`, of the online heads or the target ones.
+  torch::Tensor minQ(const torch::Tensor& z, const torch::Tensor& a) {
+    return torch::min(q1->forward(z, a), q2->forward(z, a));
+  }
+  torch::Tensor minTargetQ(const torch::Tensor& z, const torch::Tensor& a) {
+    return torch::min(target_q1->forward(z, a), target_q2->forward(z, a));
+  }
+
   std::vector<torch::nn::Module*> onlineModules() {
     return {trunk.get(), critic_proj.get(), q1.get(), q2.get(), actor.get()};
   }
@@ -271,7 +280,7 @@ double SacAgent::criticValue(const std::vector<std::uint8_t>& obs, const ActionA
   const torch::Tensor a = torch::tensor(std::vector<float>(action.begin(), action.end()))
                               .reshape({1, kActionDim})
                               .to(m.device);
-  return torch::min(m.q1->forward(z, a), m.q2->forward(z, a)).item<double>();
+  return m.minQ(z, a).item<double>();
 }
 
 Metrics SacAgent::update(const Batch& batch) {
@@ -298,9 +307,7 @@ Metrics SacAgent::update(const Batch& batch) {
     torch::NoGradGuard no_grad;
     const ActorOutput next = m.actor->forward(m.features(m.trunk, next_obs), true);
     const torch::Tensor z = m.target_proj->forward(m.features(m.target_trunk, next_obs));
-    const torch::Tensor v =
-        torch::min(m.target_q1->forward(z, next.pi), m.target_q2->forward(z, next.pi)) -
-        m.alpha() * next.log_pi;
+    const torch::Tensor v = m.minTargetQ(z, next.pi) - m.alpha() * next.log_pi;
     target_q = reward + not_done * m.cfg.sac.discount * v;
     max_target = target_q.max().item<double>();
     if (m.cfg.sac.critic_target_max > 0.0) {
@@ -324,7 +331,7 @@ Metrics SacAgent::update(const Batch& batch) {
     const torch::Tensor hd = h.detach();
     const ActorOutput out = m.actor->forward(hd, true);
     const torch::Tensor zd = m.critic_proj->forward(hd);
-    const torch::Tensor q = torch::min(m.q1->forward(zd, out.pi), m.q2->forward(zd, out.pi));
+    const torch::Tensor q = m.minQ(zd, out.pi);
     actor_loss = (m.alpha().detach() * out.log_pi - q).mean();
     if (m.cfg.sac.actor_bc_weight > 0.0) {
       // Q-filtered cloning: only the batch actions the critic rates above the
@@ -335,7 +342,7 @@ Metrics SacAgent::update(const Batch& batch) {
         // The critic's own values of the batch actions, from its loss above.
         const torch::Tensor q_batch = torch::min(current_q1, current_q2).detach();
         const torch::Tensor mu = out.mu.detach();
-        const torch::Tensor q_mu = torch::min(m.q1->forward(zd, mu), m.q2->forward(zd, mu));
+        const torch::Tensor q_mu = m.minQ(zd, mu);
         filter = (q_batch > q_mu).to(torch::kFloat);
       }
       const torch::Tensor cloning = (filter * (out.mu - action).pow(2).sum(1, true)).mean();

@@ -61,6 +61,7 @@ coder::TrainingStats trainingStats(const std::string& phase, std::uint64_t updat
   s.policy_entropy = take(training, "policy_entropy");
   s.mean_q = take(training, "mean_q");
   s.max_target = take(training, "max_target");
+  s.actor_bc_share = take(training, "actor_bc_share");
   s.contrastive_loss = take(pretraining, "contrastive_loss");
   s.contrastive_accuracy = take(pretraining, "contrastive_accuracy");
   s.updates_per_second = NAN;

@@ -169,11 +169,17 @@ class LearnerStats : public ::testing::Test {
 
 // Every metric the learner can report, each a finite value.
 core::Metrics allMetrics() {
-  return {{"critic_loss", 0.5},      {"actor_loss", -3.0},
-          {"alpha", 0.08},           {"entropy", 4.2},
-          {"policy_entropy", 1.1},   {"mean_q", 12.0},
-          {"max_target", 30.5},      {"bc_loss", 0.2},
-          {"contrastive_loss", 2.5}, {"contrastive_accuracy", 0.4}};
+  return {{"critic_loss", 0.5},
+          {"actor_loss", -3.0},
+          {"alpha", 0.08},
+          {"entropy", 4.2},
+          {"policy_entropy", 1.1},
+          {"mean_q", 12.0},
+          {"max_target", 30.5},
+          {"bc_loss", 0.2},
+          {"actor_bc_share", 0.25},
+          {"contrastive_loss", 2.5},
+          {"contrastive_accuracy", 0.4}};
 }
 
 using stats_fields::contrastiveAllNan;
@@ -184,6 +190,7 @@ TEST_F(LearnerStats, WaitingForDemosReportsNoMetric) {
   EXPECT_EQ(s.phase, "waiting_for_demos");
   EXPECT_TRUE(sacAllNan(s));
   EXPECT_TRUE(contrastiveAllNan(s));
+  EXPECT_TRUE(std::isnan(s.actor_bc_share)) << s.actor_bc_share;
   EXPECT_TRUE(std::isnan(s.updates_per_second));
 }
 
@@ -191,6 +198,7 @@ TEST_F(LearnerStats, PretrainingReportsOnlyTheContrastiveMetrics) {
   const coder::TrainingStats s = bridge::trainingStats("pretraining", 0, 0, allMetrics());
   EXPECT_EQ(s.phase, "pretraining");
   EXPECT_TRUE(sacAllNan(s)) << "critic_loss " << s.critic_loss << ", alpha " << s.alpha;
+  EXPECT_TRUE(std::isnan(s.actor_bc_share)) << s.actor_bc_share;
   EXPECT_FLOAT_EQ(s.contrastive_loss, 2.5F);
   EXPECT_FLOAT_EQ(s.contrastive_accuracy, 0.4F);
 }
@@ -206,12 +214,15 @@ TEST_F(LearnerStats, TrainingReportsTheSacMetricsAndNaNForMissingOnes) {
   EXPECT_FLOAT_EQ(s.policy_entropy, 1.1F);
   EXPECT_FLOAT_EQ(s.mean_q, 12.0F);
   EXPECT_FLOAT_EQ(s.max_target, 30.5F);
+  EXPECT_FLOAT_EQ(s.actor_bc_share, 0.25F);
   EXPECT_TRUE(std::isnan(s.contrastive_loss));
   EXPECT_TRUE(std::isnan(s.contrastive_accuracy));
   core::Metrics partial = allMetrics();
   partial.erase("mean_q");
+  partial.erase("actor_bc_share");  // the agent's metrics without the cloning term
   s = bridge::trainingStats("training", 400, 100, partial);
   EXPECT_TRUE(std::isnan(s.mean_q));
+  EXPECT_TRUE(std::isnan(s.actor_bc_share));
   EXPECT_FLOAT_EQ(s.alpha, 0.08F);
 }
 

@@ -67,13 +67,18 @@ void onStats(const coder::TrainingStats::ConstPtr& m) {
   } else if (m->phase == "training") {
     ok = sac_finite && contrastive_nan && m->updates > 0 && std::isfinite(m->updates_per_second);
   }
+  // The cloning term's share: NaN outside training and while the term is
+  // off (sac.actor_bc_weight 0), a share of the batch when it is on.
+  const float share = m->actor_bc_share;
+  ok = ok && (std::isnan(share) || (m->phase == "training" && share >= 0.0F && share <= 1.0F));
   std::lock_guard<std::mutex> lock(g_stats.mutex);
   g_stats.training += m->phase == "training" ? 1 : 0;
   if (!ok && g_stats.first_violation.empty()) {
     std::ostringstream s;
     s << "phase '" << m->phase << "', updates " << m->updates << ", critic_loss " << m->critic_loss
       << ", max_target " << m->max_target << ", alpha " << m->alpha << ", policy_entropy "
-      << m->policy_entropy << ", contrastive_loss " << m->contrastive_loss;
+      << m->policy_entropy << ", actor_bc_share " << m->actor_bc_share << ", contrastive_loss "
+      << m->contrastive_loss;
     g_stats.first_violation = s.str();
   }
 }
