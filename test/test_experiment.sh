@@ -6,7 +6,8 @@
 # replay cut back to the checkpoint, exactly as if it had not stopped, as
 # does one stopped by SIGTERM; a finished run
 # extends to more episodes, and one started on another simulator revision is
-# not trained on; the periodic evaluations choose a best policy that the final
+# not trained on; one killed before its first checkpoint starts over, its
+# replay cut, and replay files no run left are refused, not cut; the periodic evaluations choose a best policy that the final
 # scenes then test; bad --precision / --updates-per-step values and
 # malformed options are refused (both tools); coder_sim_view replays a run's
 # checkpoint and traces it step by step; scripts/critic_check.py sets the
@@ -364,6 +365,30 @@ for case in missing:"started before simulator revisions were recorded" \
   out=$("$exe" "${common[@]}" --method coder --episodes 2 --run-dir "$dir" 2>&1) ||
     fail "revision ${case%%:*}: a finished run's look-up failed: $out"
 done
+# A new run in a directory whose replay a run killed before its first
+# checkpoint left (sim_revision.txt, no loop_state.txt) starts over, the
+# replay cut; replay files there without the record are someone else's and
+# refused, untouched.
+dir=$scratch/killed_early
+mkdir -p "$dir"
+cp -r "$scratch/coder/replay" "$scratch/coder/sim_revision.txt" "$dir/"
+out=$("$exe" "${common[@]}" --method coder --run-dir "$dir" 2>&1) ||
+  fail "killed before its first checkpoint: did not start over: $out"
+grep -qE "replay recovery: removed [1-9][0-9]* demo and [1-9][0-9]* online transition\(s\) of the episodes from 1 on" \
+  <<<"$out" || fail "killed before its first checkpoint: the replay was not cut: $(head -5 <<<"$out")"
+dir=$scratch/foreign
+mkdir -p "$dir"
+cp -r "$scratch/coder/replay" "$dir/"
+(cd "$dir/replay" && find . -type f -exec md5sum {} + | sort) > "$dir.sums"
+if out=$("$exe" "${common[@]}" --method coder --run-dir "$dir" 2>&1); then
+  fail "foreign replay: a run started on it: $out"
+fi
+grep -qF "$dir/replay holds" <<<"$out" && grep -qF "(nothing was removed)" <<<"$out" ||
+  fail "foreign replay: no clear error: $out"
+cmp -s "$dir.sums" <(cd "$dir/replay" && find . -type f -exec md5sum {} + | sort) ||
+  fail "foreign replay: its files changed"
+[ ! -e "$dir/loop_state.txt" ] && [ ! -e "$dir/sim_revision.txt" ] ||
+  fail "foreign replay: the refused run left a run behind"
 # coder_sim_view tells the revision of the scene it simulates: the one the
 # runs record.
 out=$("$(dirname "$exe")/coder_sim_view" --sim-revision --task move 2>&1) ||

@@ -32,6 +32,7 @@
 #include <sys/stat.h>
 
 #include <csignal>
+#include <filesystem>
 
 #include <algorithm>
 #include <chrono>
@@ -532,6 +533,29 @@ void checkSceneRevision(const std::string& run_dir) {
   }
 }
 
+// A fresh run cuts every episode from its replay, the transitions a run
+// killed before its first checkpoint stored. Such a run recorded its
+// simulator revision before storing any; replay files in a run directory
+// without that record are not a run's, and are refused, not cut.
+void refuseForeignReplay(const std::string& run_dir) {
+  if (std::ifstream(sceneRevisionPath(run_dir)).good()) {
+    return;
+  }
+  const std::string replay = run_dir + "/replay";
+  std::error_code error;
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(replay, error)) {
+    files += entry.is_regular_file() ? 1 : 0;
+  }
+  if (files > 0) {
+    throw coder::Error(replay + " holds " + std::to_string(files) +
+                       " file(s) that no run started in " + run_dir +
+                       " wrote (it has no loop_state.txt or sim_revision.txt); a new run "
+                       "there would remove their transitions: move them away or give "
+                       "another --run-dir (nothing was removed)");
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -592,6 +616,9 @@ int main(int argc, char** argv) {
         resuming && state.finished && args.method != "bc" && args.episodes > state.episode;
     if (resuming && (!state.finished || extending)) {
       checkSceneRevision(args.run_dir);  // before the replay is opened, and maybe cut
+    }
+    if (!resuming) {
+      refuseForeignReplay(args.run_dir);
     }
     coder::replay::ReplayOptions replay;
     replay.directory = args.run_dir + "/replay";
