@@ -32,13 +32,13 @@
 #include <sys/stat.h>
 
 #include <csignal>
-#include <filesystem>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
