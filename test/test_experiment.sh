@@ -7,8 +7,9 @@
 # does one stopped by SIGTERM; a finished run
 # extends to more episodes, and one started on another simulator revision is
 # not trained on; one killed before its first checkpoint starts over, its
-# replay cut, and replay files no run left are refused, not cut; the periodic evaluations choose a best policy that the final
-# scenes then test; bad --precision / --updates-per-step values and
+# replay cut, and replay files no run left are refused, not cut; the
+# periodic evaluations choose a best policy that the final scenes then
+# test; bad --precision / --updates-per-step values and
 # malformed options are refused (both tools); coder_sim_view replays a run's
 # checkpoint and traces it step by step; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
