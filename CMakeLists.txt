@@ -250,7 +250,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_teleop coder_teleop)
   target_compile_definitions(test_teleop PRIVATE CODER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-  coder_gtest(test_ros_messages test/ros/test_messages.cpp test/ros/test_demo_bag.cpp)
+  coder_gtest(test_ros_messages test/ros/test_messages.cpp test/ros/test_demo_bag.cpp
+              test/ros/test_actor_policy.cpp)
   target_link_libraries(test_ros_messages coder_ros)
 
   add_rostest_gtest(test_robot_description test/rostest/robot_description.test

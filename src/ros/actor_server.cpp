@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "coder/core/atomic_file.h"
 #include "coder/core/csv_log.h"
@@ -18,17 +19,26 @@
 namespace coder {
 namespace bridge {
 
-void PolicyAgent::setPolicy(const std::vector<std::uint8_t>& bytes, std::uint64_t version) {
+void PolicyAgent::setPolicy(const std::vector<std::uint8_t>& bytes, std::uint64_t version,
+                            std::uint64_t updates) {
   auto policy = std::make_unique<learning::Policy>(
       learning::Policy::fromBytes(bytes, "learner/policy version " + std::to_string(version)));
   std::lock_guard<std::mutex> lock(mutex_);
-  policy_ = std::move(policy);
-  version_ = version;
+  HeldPolicy& slot = evaluating_ ? pending_ : held_;
+  slot.bytes = bytes;
+  slot.version = version;
+  slot.updates = updates;
+  (evaluating_ ? pending_policy_ : policy_) = std::move(policy);
 }
 
 std::uint64_t PolicyAgent::version() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return version_;
+  return held_.version;
+}
+
+HeldPolicy PolicyAgent::held() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return held_;
 }
 
 std::string PolicyAgent::precision() const {
@@ -38,6 +48,16 @@ std::string PolicyAgent::precision() const {
 
 std::array<float, 4> PolicyAgent::act(const std::vector<std::uint8_t>& obs, bool eval) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (eval) {
+    evaluating_ = true;
+  } else if (evaluating_) {
+    evaluating_ = false;
+    if (pending_policy_) {
+      policy_ = std::move(pending_policy_);
+      held_ = std::move(pending_);
+      pending_ = HeldPolicy();
+    }
+  }
   if (!policy_) {
     std::uniform_real_distribution<float> u(-1.0F, 1.0F);
     return {u(rng_), u(rng_), u(rng_), u(rng_)};
@@ -57,6 +77,62 @@ core::Metrics PolicyAgent::behaviourCloningStep(const core::Batch&) {
 
 namespace {
 
+bool fileExists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+}  // namespace
+
+BestPolicyFile::BestPolicyFile(std::string dir) : dir_(std::move(dir)) {
+  if (!fileExists(recordPath())) {
+    return;
+  }
+  try {
+    best_ = core::BestPolicy::fromText(core::AtomicFile::read(recordPath()), recordPath());
+    if (!best_.empty() && !fileExists(policyPath())) {
+      throw Error(recordPath() + " names a policy, but " + policyPath() + " is missing");
+    }
+    return;
+  } catch (const Error& e) {
+    warning_ = e.what();
+  }
+  // Moved aside, not removed: whatever it held is still there to look at,
+  // and a file moved aside before is not overwritten (.unreadable.2, ...).
+  best_ = core::BestPolicy();
+  for (const std::string& path : {recordPath(), policyPath()}) {
+    if (!fileExists(path)) {
+      continue;
+    }
+    std::string aside = path + ".unreadable";
+    for (int n = 2; fileExists(aside); ++n) {
+      aside = path + ".unreadable." + std::to_string(n);
+    }
+    if (std::rename(path.c_str(), aside.c_str()) != 0) {
+      throw Error("cannot move " + path + " aside to " + aside);
+    }
+  }
+  warning_ += "; moved aside to *.unreadable, and the best policy is kept anew";
+}
+
+bool BestPolicyFile::offer(int after_episode, const HeldPolicy& policy, int successes,
+                           int episodes) {
+  if (policy.version == 0 || policy.bytes.empty()) {
+    return false;
+  }
+  // Kept in memory only once both files are written.
+  core::BestPolicy next = best_;
+  if (!next.offer(after_episode, static_cast<std::int64_t>(policy.updates), successes, episodes)) {
+    return false;
+  }
+  core::AtomicFile::write(policyPath(), std::string(policy.bytes.begin(), policy.bytes.end()));
+  core::AtomicFile::write(recordPath(), next.toText());
+  best_ = next;
+  return true;
+}
+
+namespace {
+
 // Publishes each episode and logs a line a person can read.
 class EpisodeReporter : public core::LoopObserver {
  public:
@@ -72,6 +148,14 @@ class EpisodeReporter : public core::LoopObserver {
           "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed");
       evals_ = std::make_unique<core::CsvLog>(
           log_dir + "/evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed");
+      best_ = std::make_unique<BestPolicyFile>(log_dir);
+      if (!best_->warning().empty()) {
+        ROS_ERROR_STREAM("actor: " << best_->warning());
+      } else if (!best_->best().empty()) {
+        ROS_INFO("actor: the best policy so far (%s) did %d/%d after episode %d",
+                 best_->policyPath().c_str(), best_->best().successes(), best_->best().episodes(),
+                 best_->best().episode());
+      }
     }
   }
 
@@ -92,7 +176,8 @@ class EpisodeReporter : public core::LoopObserver {
     if (episodes_) {
       episodes_->row() << kind << "," << index << "," << (o.success ? 1 : 0) << ","
                        << o.episode_return << "," << o.steps << "," << o.wall_time << ","
-                       << state.env_steps << "," << r.policy_version << "," << elapsed() << "\n";
+                       << state.env_steps << "," << agent_->held().updates << "," << elapsed()
+                       << "\n";
       episodes_->flush();
     }
     ROS_INFO("%s episode %d: success %d, return %.0f, %d steps, %.1f s, policy version %llu",
@@ -100,14 +185,38 @@ class EpisodeReporter : public core::LoopObserver {
              static_cast<unsigned long long>(r.policy_version));
   }
   void onEvaluation(int after, int successes, int episodes, bool final) override {
+    // The policy every episode of this evaluation played (PolicyAgent holds it).
+    const HeldPolicy policy = agent_->held();
     if (evals_) {
       evals_->row() << after << "," << successes << "," << episodes << ","
                     << (episodes > 0 ? static_cast<double>(successes) / episodes : 0.0) << ","
-                    << (final ? 1 : 0) << "," << agent_->version() << "," << elapsed() << "\n";
+                    << (final ? 1 : 0) << "," << policy.updates << "," << elapsed() << "\n";
       evals_->flush();
     }
-    ROS_INFO("evaluation after %d episodes: %d/%d successes (policy version %llu)", after,
-             successes, episodes, static_cast<unsigned long long>(agent_->version()));
+    std::string kept;
+    if (best_ && !final) {
+      try {
+        if (best_->offer(after, policy, successes, episodes)) {
+          kept = ", the best so far: kept as " + best_->policyPath();
+        }
+      } catch (const Error& e) {
+        ROS_ERROR_STREAM("actor: could not keep the best policy: " << e.what());
+      }
+    }
+    ROS_INFO(
+        "%sevaluation after %d episodes: %d/%d successes (policy version %llu, %llu updates)%s",
+        final ? "final " : "", after, successes, episodes,
+        static_cast<unsigned long long>(policy.version),
+        static_cast<unsigned long long>(policy.updates), kept.c_str());
+    if (final && best_ && !best_->best().empty()) {
+      const core::BestPolicy& b = best_->best();
+      ROS_INFO(
+          "actor: the best policy of the periodic evaluations did %d/%d after episode %d "
+          "(%lld updates): %s; its success rate on the final scenes: roslaunch coder "
+          "eval.launch task:=%s policy:=%s",
+          b.successes(), b.episodes(), b.episode(), static_cast<long long>(b.updates()),
+          best_->policyPath().c_str(), task_.c_str(), best_->policyPath().c_str());
+    }
   }
 
  private:
@@ -141,6 +250,7 @@ class EpisodeReporter : public core::LoopObserver {
   ros::Publisher* marker_pub_;
   std::string task_;
   std::unique_ptr<core::CsvLog> episodes_, evals_;
+  std::unique_ptr<BestPolicyFile> best_;  // with a log directory
   ros::WallTime start_ = ros::WallTime::now();
   PolicyAgent* agent_;
 };
@@ -255,7 +365,7 @@ ActorServer::ActorServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
 
 void ActorServer::onPolicy(const coder::PolicyWeights::ConstPtr& msg) {
   try {
-    agent_.setPolicy(msg->data, msg->version);
+    agent_.setPolicy(msg->data, msg->version, msg->updates);
     ROS_INFO_STREAM("actor: acting with policy version " << msg->version << " (" << msg->updates
                                                          << " updates, acting in "
                                                          << agent_.precision() << ")");

@@ -1,7 +1,8 @@
 // End to end on the ROS graph: demonstrations are collected and stored as
 // demos, pre-training runs and a policy reaches the actor, the actor's
 // transitions reach the replay buffer, an evaluation with a learned policy
-// is reported, and learner/stats reports SAC metrics.
+// is reported and its policy kept when it is the best so far, and
+// learner/stats reports SAC metrics.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -18,6 +19,9 @@
 #include <string>
 
 #include "../ros/training_stats_fields.h"
+#include "coder/core/atomic_file.h"
+#include "coder/core/best_policy.h"
+#include "coder/learning/policy.h"
 #include "rostest_util.h"
 
 namespace {
@@ -103,9 +107,14 @@ TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
   ros::Subscriber policy = nh.subscribe("learner/policy", 1, onPolicy);
   ros::Subscriber episodes = nh.subscribe("actor/episode", 100, onEpisode);
   ros::Subscriber stats_sub = nh.subscribe("learner/stats", 100, onStats);
+  std::string run_dir;
+  ASSERT_TRUE(nh.getParam("/learner/run_dir", run_dir));
+  const std::string best_record = run_dir + "/best_policy.txt";
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(200);
   // Version 1 is the pre-trained policy; version 2 comes after 20 SAC updates.
-  while ((g_evaluations_with_policy < 1 || g_training_episodes < 2 || g_policy_version < 2) &&
+  // The actor keeps the best evaluated policy once an evaluation has ended.
+  while ((g_evaluations_with_policy < 1 || g_training_episodes < 2 || g_policy_version < 2 ||
+          !std::ifstream(best_record).good()) &&
          ros::WallTime::now() < deadline) {
     ros::WallDuration(0.1).sleep();
   }
@@ -119,13 +128,20 @@ TEST(TrainGraph, DemosPretrainingPoliciesTransitionsAndEvaluations) {
   EXPECT_GE(stats.response.stats.online_transitions, 100U);
 
   // The run directory holds the logs a person plots (scripts/plot_runs.py).
-  std::string run_dir;
-  ASSERT_TRUE(nh.getParam("/learner/run_dir", run_dir));
   EXPECT_GE(csvRows(run_dir + "/episodes.csv", "kind,index,success,return"),
             4);  // 2 demos + training
   EXPECT_GE(csvRows(run_dir + "/evals.csv", "after_episode,successes"), 1);
   EXPECT_GE(csvRows(run_dir + "/train.csv", "updates,critic_loss"), 1);
   EXPECT_GE(csvRows(run_dir + "/pretrain.csv", "iteration,loss"), 1);
+
+  // ... and the best policy of the evaluations so far (1 episode each here),
+  // a policy file an actor or coder_policy_act loads.
+  ASSERT_TRUE(std::ifstream(best_record).good()) << "no " << best_record;
+  const coder::core::BestPolicy best =
+      coder::core::BestPolicy::fromText(coder::core::AtomicFile::read(best_record), best_record);
+  EXPECT_EQ(best.episodes(), 1);
+  EXPECT_GE(best.episode(), 1);
+  EXPECT_GE(coder::learning::Policy::fromFile(run_dir + "/best_policy.pt").version(), 1U);
 
   // learner/stats: SAC metrics while training, and no phase's rule broken.
   std::lock_guard<std::mutex> lock(g_stats.mutex);
