@@ -11,5 +11,17 @@ export ROS_LOG_DIR=$build/ros_log
 export ROS_HOME=$build/ros_home
 # Stale results from a previous run must not mask this one.
 rm -rf "$build/test_results"
+# The rostests' run directories (replay logs, checkpoints: a few hundred MB
+# a run) go to a scratch directory of this run, removed when every test
+# passed and kept for a look when one did not.
+CODER_TEST_TMP=$(mktemp -d "${TMPDIR:-/tmp}/coder_tests.XXXXXX")
+export CODER_TEST_TMP
 cd "$build"
-ctest --output-on-failure --timeout 900 "$@" -j"${CTEST_JOBS:-2}"
+status=0
+ctest --output-on-failure --timeout 900 "$@" -j"${CTEST_JOBS:-2}" || status=$?
+if [ "$status" -eq 0 ]; then
+  rm -rf "$CODER_TEST_TMP"
+else
+  echo "run_tests.sh: the rostests' run directories are kept in $CODER_TEST_TMP" >&2
+fi
+exit "$status"
