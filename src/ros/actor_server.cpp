@@ -148,10 +148,14 @@ class EpisodeReporter : public core::LoopObserver {
           "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed");
       evals_ = std::make_unique<core::CsvLog>(
           log_dir + "/evals.csv", "after_episode,successes,episodes,rate,final,updates,elapsed");
-      best_ = std::make_unique<BestPolicyFile>(log_dir);
-      if (!best_->warning().empty()) {
+      try {
+        best_ = std::make_unique<BestPolicyFile>(log_dir);
+      } catch (const Error& e) {
+        ROS_ERROR_STREAM("actor: the best policy is not kept in this run: " << e.what());
+      }
+      if (best_ && !best_->warning().empty()) {
         ROS_ERROR_STREAM("actor: " << best_->warning());
-      } else if (!best_->best().empty()) {
+      } else if (best_ && !best_->best().empty()) {
         ROS_INFO("actor: the best policy so far (%s) did %d/%d after episode %d",
                  best_->policyPath().c_str(), best_->best().successes(), best_->best().episodes(),
                  best_->best().episode());
@@ -212,8 +216,8 @@ class EpisodeReporter : public core::LoopObserver {
       const core::BestPolicy& b = best_->best();
       ROS_INFO(
           "actor: the best policy of the periodic evaluations did %d/%d after episode %d "
-          "(%lld updates): %s; its success rate on the final scenes: roslaunch coder "
-          "eval.launch task:=%s policy:=%s",
+          "(%lld updates): %s (in the simulator: roslaunch coder eval.launch task:=%s "
+          "policy:=%s)",
           b.successes(), b.episodes(), b.episode(), static_cast<long long>(b.updates()),
           best_->policyPath().c_str(), task_.c_str(), best_->policyPath().c_str());
     }
