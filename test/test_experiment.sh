@@ -11,7 +11,8 @@
 # periodic evaluations choose a best policy that the final scenes then
 # test; bad --precision / --updates-per-step values and
 # malformed options are refused (both tools); coder_sim_view replays a run's
-# checkpoint and traces it step by step; scripts/critic_check.py sets the
+# checkpoint and traces it step by step, and coder_trace_contacts replays a
+# trace with the block's contacts; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
 # up and plots move traces; scripts/trace_final_eval.sh replays a run's final
 # evaluation and checks it against the run's log; coder_bench_replay leaves a
@@ -440,6 +441,31 @@ out=$("$view" --task reach --policy "$scratch/policy.pt" --checkpoint "$scratch/
 [ "$status" -eq 2 ] && grep -qF -- "--policy '$scratch/policy.pt' and --checkpoint both name an actor" <<<"$out" ||
   fail "sim_view with a policy file and a checkpoint: status $status, output: $out"
 [ ! -e "$scratch/v5.png" ] || fail "sim_view ran an episode with two actors"
+# coder_trace_contacts replays a traced pickup episode's actions, the same
+# episode step for step, and names the block's contacts; a trace the seed
+# does not reproduce fails it at the first step off, and a trace without the
+# block's columns or another task is refused.
+contacts=$(dirname "$exe")/coder_trace_contacts
+"$view" --task pickup --seed 5 --out "$scratch/view_p" --trace "$scratch/trace_p.csv" > /dev/null 2>&1 ||
+  fail "sim_view, the expert on pickup"
+out=$("$contacts" --task pickup --seed 5 --trace "$scratch/trace_p.csv" 2>&1) ||
+  fail "trace_contacts: $out"
+grep -q "^every step matched the trace$" <<<"$out" && grep -q "^  contact: left_finger (geom " <<<"$out" &&
+  grep -q "^  contact: world (geom table), depth " <<<"$out" ||
+  fail "trace_contacts: no matched replay with the fingers' and table's contacts: $out"
+status=0
+out=$("$contacts" --task pickup --seed 6 --trace "$scratch/trace_p.csv" 2>&1) || status=$?
+[ "$status" -eq 1 ] && grep -q "^step 1: the block is .* mm from the trace's .*: not the traced episode" <<<"$out" ||
+  fail "trace_contacts with another seed: status $status, output: $out"
+cut -d, -f1-12 "$scratch/trace_p.csv" > "$scratch/trace_noblock.csv"
+for bad in "--task pickup --seed 5 --trace $scratch/trace_noblock.csv:no 'block_x' column" \
+  "--task reach --seed 5 --trace $scratch/trace_p.csv:only pickup and move have a block" \
+  "--task pickup --trace $scratch/trace_p.csv:either --seed or --run-seed with --final-scene"; do
+  status=0
+  out=$("$contacts" ${bad%%:*} 2>&1) || status=$?
+  [ "$status" -eq 2 ] && grep -qF -- "${bad#*:}" <<<"$out" ||
+    fail "trace_contacts ${bad%%:*}: status $status, output: $out"
+done
 # scripts/trace_final_eval.sh replays a run's final evaluation scene by scene
 # and checks every return against the run's episodes.csv; a log that
 # disagrees (here a return no 50-step episode can have) fails it, and a run
