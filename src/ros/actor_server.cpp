@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <vector>
 
@@ -24,26 +25,29 @@ void PolicyAgent::setPolicy(const std::vector<std::uint8_t>& bytes, std::uint64_
   auto policy = std::make_unique<learning::Policy>(
       learning::Policy::fromBytes(bytes, "learner/policy version " + std::to_string(version)));
   std::lock_guard<std::mutex> lock(mutex_);
-  HeldPolicy& slot = evaluating_ ? pending_ : held_;
-  slot.bytes = bytes;
-  slot.version = version;
-  slot.updates = updates;
-  (evaluating_ ? pending_policy_ : policy_) = std::move(policy);
+  Slot& slot = evaluating_ ? pending_ : acting_;
+  slot.policy = std::move(policy);
+  slot.held = HeldPolicy{bytes, version, updates};
 }
 
 std::uint64_t PolicyAgent::version() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return held_.version;
+  return acting_.held.version;
+}
+
+std::int64_t PolicyAgent::updates() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<std::int64_t>(acting_.held.updates);
 }
 
 HeldPolicy PolicyAgent::held() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return held_;
+  return acting_.held;
 }
 
 std::string PolicyAgent::precision() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return policy_ ? policy_->precision() : std::string();
+  return acting_.policy ? acting_.policy->precision() : std::string();
 }
 
 std::array<float, 4> PolicyAgent::act(const std::vector<std::uint8_t>& obs, bool eval) {
@@ -52,17 +56,16 @@ std::array<float, 4> PolicyAgent::act(const std::vector<std::uint8_t>& obs, bool
     evaluating_ = true;
   } else if (evaluating_) {
     evaluating_ = false;
-    if (pending_policy_) {
-      policy_ = std::move(pending_policy_);
-      held_ = std::move(pending_);
-      pending_ = HeldPolicy();
+    if (pending_.policy) {
+      acting_ = std::move(pending_);
+      pending_ = Slot();
     }
   }
-  if (!policy_) {
+  if (!acting_.policy) {
     std::uniform_real_distribution<float> u(-1.0F, 1.0F);
     return {u(rng_), u(rng_), u(rng_), u(rng_)};
   }
-  return policy_->act(obs, !eval);
+  return acting_.policy->act(obs, !eval);
 }
 
 core::Metrics PolicyAgent::update(const core::Batch&) {
@@ -75,22 +78,13 @@ core::Metrics PolicyAgent::behaviourCloningStep(const core::Batch&) {
   throw Error("the actor does not learn; behaviour cloning runs in the learner node");
 }
 
-namespace {
-
-bool fileExists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-}  // namespace
-
 BestPolicyFile::BestPolicyFile(std::string dir) : dir_(std::move(dir)) {
-  if (!fileExists(recordPath())) {
+  if (!std::ifstream(recordPath()).good()) {
     return;
   }
   try {
     best_ = core::BestPolicy::fromText(core::AtomicFile::read(recordPath()), recordPath());
-    if (!best_.empty() && !fileExists(policyPath())) {
+    if (!best_.empty() && !std::ifstream(policyPath()).good()) {
       throw Error(recordPath() + " names a policy, but " + policyPath() + " is missing");
     }
     return;
@@ -101,11 +95,11 @@ BestPolicyFile::BestPolicyFile(std::string dir) : dir_(std::move(dir)) {
   // and a file moved aside before is not overwritten (.unreadable.2, ...).
   best_ = core::BestPolicy();
   for (const std::string& path : {recordPath(), policyPath()}) {
-    if (!fileExists(path)) {
+    if (!std::ifstream(path).good()) {
       continue;
     }
     std::string aside = path + ".unreadable";
-    for (int n = 2; fileExists(aside); ++n) {
+    for (int n = 2; std::ifstream(aside).good(); ++n) {
       aside = path + ".unreadable." + std::to_string(n);
     }
     if (std::rename(path.c_str(), aside.c_str()) != 0) {
@@ -164,7 +158,7 @@ class EpisodeReporter : public core::LoopObserver {
   }
 
   void onEpisode(const std::string& kind, int index, const core::EpisodeOutcome& o,
-                 const core::LoopState& state, std::int64_t) override {
+                 const core::LoopState& state, std::int64_t updates) override {
     coder::EpisodeResult r;
     r.header.stamp = ros::Time::now();
     r.task = task_;
@@ -180,8 +174,7 @@ class EpisodeReporter : public core::LoopObserver {
     if (episodes_) {
       episodes_->row() << kind << "," << index << "," << (o.success ? 1 : 0) << ","
                        << o.episode_return << "," << o.steps << "," << o.wall_time << ","
-                       << state.env_steps << "," << agent_->held().updates << "," << elapsed()
-                       << "\n";
+                       << state.env_steps << "," << updates << "," << elapsed() << "\n";
       episodes_->flush();
     }
     ROS_INFO("%s episode %d: success %d, return %.0f, %d steps, %.1f s, policy version %llu",

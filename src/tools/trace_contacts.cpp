@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "coder/core/command_line.h"
+#include "coder/core/error.h"
 #include "coder/core/training_loop.h"
 #include "coder/sim/xarm_sim.h"
 
@@ -44,7 +45,7 @@ struct TraceStep {
 std::vector<TraceStep> readTrace(const std::string& path) {
   std::ifstream in(path);
   if (!in) {
-    throw std::runtime_error("cannot read the trace " + path);
+    throw coder::Error("cannot read the trace " + path);
   }
   std::string line;
   std::getline(in, line);
@@ -60,9 +61,9 @@ std::vector<TraceStep> readTrace(const std::string& path) {
                                  "action_gripper", "block_x",  "block_y",  "block_z"};
   for (const char* name : kNeeded) {
     if (column.count(name) == 0) {
-      throw std::runtime_error(path + ": no '" + name +
-                               "' column (a trace of coder_sim_view --trace; only pickup and "
-                               "move traces carry the block)");
+      throw coder::Error(path + ": no '" + name +
+                         "' column (a trace of coder_sim_view --trace; only pickup and "
+                         "move traces carry the block)");
     }
   }
   std::size_t width = 0;  // fields a row needs (trailing empty ones, e.g. q, may be cut)
@@ -80,15 +81,15 @@ std::vector<TraceStep> readTrace(const std::string& path) {
       continue;  // step 0: the reset, no action
     }
     if (f.size() < width) {
-      throw std::runtime_error(path + ": line " + std::to_string(number) + " has " +
-                               std::to_string(f.size()) + " fields, fewer than the header's");
+      throw coder::Error(path + ": line " + std::to_string(number) + " has " +
+                         std::to_string(f.size()) + " fields, fewer than the header's");
     }
     const auto number_at = [&](const char* name) {
       try {
         return std::stod(f[column[name]]);
       } catch (const std::exception&) {
-        throw std::runtime_error(path + ": line " + std::to_string(number) + ": " + name + " '" +
-                                 f[column[name]] + "' is not a number");
+        throw coder::Error(path + ": line " + std::to_string(number) + ": " + name + " '" +
+                           f[column[name]] + "' is not a number");
       }
     };
     TraceStep s;
@@ -102,7 +103,7 @@ std::vector<TraceStep> readTrace(const std::string& path) {
     steps.push_back(s);
   }
   if (steps.empty()) {
-    throw std::runtime_error(path + ": no step with an action");
+    throw coder::Error(path + ": no step with an action");
   }
   return steps;
 }

@@ -1,8 +1,6 @@
 // The actor's hold on the policy it evaluates, and the best policy it keeps.
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
-
 #include <cstdlib>
 #include <fstream>
 
@@ -20,11 +18,6 @@ namespace {
 
 std::vector<std::uint8_t> policyBytes(int seed, std::uint64_t version) {
   return learning::SacAgent(learning::testing::tinyConfig(seed)).exportPolicy(version);
-}
-
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
 }
 
 class ActorPolicyTest : public ::testing::Test {
@@ -53,6 +46,7 @@ TEST_F(ActorPolicyTest, AnEvaluationPlaysOnePolicyAndTheNewestTakesOverAtTrainin
   agent.setPolicy(v1, 1, 100);
   EXPECT_EQ(agent.version(), 1U);  // outside an evaluation: at once
   EXPECT_EQ(agent.held().updates, 100U);
+  EXPECT_EQ(agent.updates(), 100);
   EXPECT_EQ(agent.act(obs, true), first);
   agent.setPolicy(v2, 2, 200);
   agent.setPolicy(v3, 3, 300);
@@ -65,6 +59,7 @@ TEST_F(ActorPolicyTest, AnEvaluationPlaysOnePolicyAndTheNewestTakesOverAtTrainin
   agent.act(obs, false);
   EXPECT_EQ(agent.version(), 3U);
   EXPECT_EQ(agent.held().updates, 300U);
+  EXPECT_EQ(agent.updates(), 300);
   EXPECT_EQ(agent.held().bytes, v3);
   EXPECT_EQ(agent.act(obs, true), newest);
 }
@@ -99,7 +94,7 @@ TEST_F(ActorPolicyTest, TheBestPolicyIsKeptAcrossRestartsAndNeverReplacedByAWors
     EXPECT_TRUE(best.best().empty());
     // No policy yet (random actions): nothing to keep.
     EXPECT_FALSE(best.offer(10, HeldPolicy(), 3, 10));
-    EXPECT_FALSE(exists(best.recordPath()));
+    EXPECT_FALSE(std::ifstream(best.recordPath()).good());
     EXPECT_TRUE(best.offer(10, p1, 3, 10));
     EXPECT_FALSE(best.offer(20, p2, 2, 10));
     EXPECT_EQ(learning::Policy::fromFile(best.policyPath()).version(), 1U);

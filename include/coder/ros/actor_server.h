@@ -58,16 +58,20 @@ class PolicyAgent : public core::Agent {
   core::Metrics behaviourCloningStep(const core::Batch&) override;
   void save(const std::string&) const override {}
   void load(const std::string&) override {}
-  std::int64_t updates() const override { return static_cast<std::int64_t>(version()); }
+  /// The learner's SAC updates behind the acting policy.
+  std::int64_t updates() const override;
   bool pretrained() const override { return true; }
 
  private:
+  // A loaded policy and what the actor holds of it.
+  struct Slot {
+    std::unique_ptr<learning::Policy> policy;
+    HeldPolicy held;
+  };
   mutable std::mutex mutex_;
-  std::unique_ptr<learning::Policy> policy_;
-  HeldPolicy held_;
-  bool evaluating_ = false;                           // since the last evaluation step
-  std::unique_ptr<learning::Policy> pending_policy_;  // arrived during an evaluation
-  HeldPolicy pending_;
+  Slot acting_;
+  Slot pending_;             // arrived during an evaluation; empty otherwise
+  bool evaluating_ = false;  // since the last evaluation step
   std::mt19937_64 rng_;
 };
 
