@@ -12,10 +12,12 @@ export ROS_HOME=$build/ros_home
 # Stale results from a previous run must not mask this one.
 rm -rf "$build/test_results"
 # The rostests' run directories (replay logs, checkpoints: a few hundred MB
-# a run) go to a scratch directory of this run, removed when every test
-# passed and kept for a look when one did not.
+# a run), their devices (FIFOs, a video) and the gtest units' files
+# (testing::TempDir(), which reads TEST_TMPDIR) go to a scratch directory of
+# this run, removed when every test passed and kept for a look when one did
+# not.
 CODER_TEST_TMP=$(mktemp -d "${TMPDIR:-/tmp}/coder_tests.XXXXXX")
-export CODER_TEST_TMP
+export CODER_TEST_TMP TEST_TMPDIR=$CODER_TEST_TMP
 cd "$build"
 status=0
 ctest --output-on-failure --timeout 900 "$@" -j"${CTEST_JOBS:-2}" || status=$?

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <functional>
 #include <mutex>
+#include <string>
 
 #include "rostest_util.h"
 
@@ -19,11 +20,9 @@ namespace {
 
 using coder::rostest_util::waitFor;
 
-const char* const kVideo = "/tmp/coder_rostest_camera.avi";
-
-void writeVideo() {
+void writeVideo(const std::string& video) {
   // Written under another name and renamed, so that the node never opens half a file.
-  const std::string tmp = std::string(kVideo) + ".part.avi";
+  const std::string tmp = video + ".part.avi";
   cv::VideoWriter w(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0, cv::Size(320, 240));
   ASSERT_TRUE(w.isOpened());
   for (int i = 0; i < 10; ++i) {
@@ -32,7 +31,7 @@ void writeVideo() {
     w.write(f);
   }
   w.release();
-  ASSERT_EQ(std::rename(tmp.c_str(), kVideo), 0);
+  ASSERT_EQ(std::rename(tmp.c_str(), video.c_str()), 0) << video;
 }
 
 class Frames {
@@ -79,13 +78,15 @@ class Frames {
 
 TEST(CameraNode, PublishesCroppedImagesAndSurvivesALostDevice) {
   ros::NodeHandle nh;
+  std::string video;  // the camera node's device, from the launch file
+  ASSERT_TRUE(ros::param::get("~video", video)) << "the test needs ~video";
   Frames frames(nh);
   ASSERT_TRUE(waitFor([&] { return frames.connected(); }, 20.0))
       << "the camera node did not come up";
   // Without its device the node stays up, publishing nothing.
   waitFor([] { return false; }, 0.5);
   EXPECT_EQ(frames.images(), 0);
-  writeVideo();
+  writeVideo(video);
   ASSERT_TRUE(waitFor([&] { return frames.images() >= 3; }, 20.0))
       << "no images from the camera node";
   const sensor_msgs::Image img = frames.last();
@@ -101,24 +102,19 @@ TEST(CameraNode, PublishesCroppedImagesAndSurvivesALostDevice) {
   EXPECT_LT(px[2], 60);
   EXPECT_EQ(frames.info().width, 100U);
 
-  std::remove(kVideo);
+  std::remove(video.c_str());
   ASSERT_TRUE(
       waitFor([&] { return (ros::WallTime::now() - frames.lastArrival()).toSec() > 0.5; }, 20.0))
       << "images kept coming after the file was removed";
   const int before = frames.images();
-  writeVideo();
+  writeVideo(video);
   ASSERT_TRUE(waitFor([&] { return frames.images() > before + 3; }, 20.0))
       << "the node did not reopen the file";
-  std::remove(kVideo);
+  std::remove(video.c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  std::remove(kVideo);
-  ros::init(argc, argv, "test_camera_node");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  return RUN_ALL_TESTS();
+  return coder::rostest_util::runTests(argc, argv, "test_camera_node");
 }

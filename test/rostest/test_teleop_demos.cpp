@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <mutex>
+#include <string>
 
 #include "coder/teleop/joystick_state.h"
 #include "rostest_util.h"
@@ -27,8 +28,6 @@ namespace {
 
 using coder::rostest_util::sendJoystickEvent;
 using coder::rostest_util::waitFor;
-
-const char* const kDevice = "/tmp/coder_rostest_js_demos";
 
 using coder::teleop::JoystickEvent;
 
@@ -62,12 +61,14 @@ coder::ReplayStats stats() {
 
 TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   ros::NodeHandle nh;
+  std::string device;  // the FIFO the launch file gives the teleop node too
+  ASSERT_TRUE(ros::param::get("~device", device)) << "the test needs ~device";
   Episodes episodes(nh);
   ASSERT_TRUE(ros::service::waitForService("replay/stats", ros::Duration(60)));
   ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(60)));
   ASSERT_EQ(stats().demo_transitions, 0U);
-  ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
-  const int fd = ::open(kDevice, O_WRONLY);  // waits for the teleop node
+  ASSERT_EQ(::mkfifo(device.c_str(), 0600), 0) << device;
+  const int fd = ::open(device.c_str(), O_WRONLY);  // waits for the teleop node
   ASSERT_GE(fd, 0);
   sendJoystickEvent(fd, JoystickEvent::kButton, 4, 1);     // hold LB
   sendJoystickEvent(fd, JoystickEvent::kAxis, 1, -32767);  // forward
@@ -113,18 +114,11 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   EXPECT_EQ(in_bag, 10) << bag_path;
   std::remove(bag_path.c_str());
   ::close(fd);
-  std::remove(kDevice);
+  std::remove(device.c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  std::remove(kDevice);
-  ros::init(argc, argv, "test_teleop_demos");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  std::remove(kDevice);
-  return rc;
+  return coder::rostest_util::runTests(argc, argv, "test_teleop_demos");
 }

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "coder/teleop/joystick_state.h"
@@ -27,8 +28,6 @@ namespace {
 
 using coder::rostest_util::sendJoystickEvent;
 using coder::rostest_util::waitFor;
-
-const char* const kDevice = "/tmp/coder_rostest_js0";
 
 using coder::teleop::JoystickEvent;
 
@@ -80,12 +79,14 @@ class Listener {
 
 TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
   ros::NodeHandle nh;
+  std::string device;  // the FIFO the launch file gives the teleop node too
+  ASSERT_TRUE(ros::param::get("~device", device)) << "the test needs ~device";
   Listener listen(nh);
   ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(60)));
   ASSERT_TRUE(waitFor([&] { return listen.state().header.stamp.toSec() > 0; }, 20.0));
   // The node is up although its device does not exist yet; now it appears.
-  ASSERT_EQ(::mkfifo(kDevice, 0600), 0);
-  const int fd = ::open(kDevice, O_WRONLY);  // blocks until the node opens it
+  ASSERT_EQ(::mkfifo(device.c_str(), 0600), 0) << device;
+  const int fd = ::open(device.c_str(), O_WRONLY);  // blocks until the node opens it
   ASSERT_GE(fd, 0);
   ASSERT_TRUE(waitFor([&] { return listen.connected(); }, 20.0))
       << "no publisher on teleop/command";
@@ -126,18 +127,11 @@ TEST(TeleopNode, DrivesTheArmWhileTheDeadmanIsHeld) {
       10.0));
   EXPECT_GT(listen.joys(), 0);
   ::close(fd);
-  std::remove(kDevice);
+  std::remove(device.c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  std::remove(kDevice);
-  ros::init(argc, argv, "test_teleop_node");
-  ros::AsyncSpinner spinner(1);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  std::remove(kDevice);
-  return rc;
+  return coder::rostest_util::runTests(argc, argv, "test_teleop_node");
 }

@@ -174,13 +174,16 @@ std::vector<long> trainLogUpdates(const std::string& run_dir) {
 
 // Starts the node again under its old name; it reads the same parameters.
 // The node binaries sit next to this test's (rosrun's search would follow
-// the workspace's symlink to the package root in circles).
+// the workspace's symlink to the package root in circles). Its output goes
+// to restart_<type>.log in the run directory, which a failed run keeps.
 void restart(const std::string& type) {
   char self[4096] = {0};
   ASSERT_GT(::readlink("/proc/self/exe", self, sizeof(self) - 1), 0);
   const std::string dir = std::string(self).substr(0, std::string(self).rfind('/'));
-  ASSERT_EQ(std::system((dir + "/" + type + " __name:=" + type + " > /tmp/coder_rostest_faults_" +
-                         type + ".log 2>&1 &")
+  std::string run_dir;
+  ASSERT_TRUE(ros::param::get("~run_dir", run_dir)) << "the test needs ~run_dir";
+  ASSERT_EQ(std::system((dir + "/" + type + " __name:=" + type + " > '" + run_dir + "/restart_" +
+                         type + ".log' 2>&1 &")
                             .c_str()),
             0);
 }
