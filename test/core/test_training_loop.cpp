@@ -163,6 +163,24 @@ CoderConfig smallConfig() {
   return c;
 }
 
+// One loop's fakes and state. loop() builds a TrainingLoop on them (the
+// recorder observing unless another observer is given); run() runs one on
+// `state`, so running again resumes where the last run left off.
+struct Rig {
+  TrainingLoop loop(const LoopOptions& o, LoopObserver* observer = nullptr) {
+    return TrainingLoop(&env, &agent, &store, config, o, observer ? observer : &recorder);
+  }
+  void run(const LoopOptions& o, LoopObserver* observer = nullptr) {
+    loop(o, observer).run(&state);
+  }
+  FakeEnv env;
+  FakeAgent agent;
+  FakeStore store;
+  Recorder recorder;
+  LoopState state;
+  CoderConfig config = smallConfig();
+};
+
 LoopOptions options(const std::string& method) {
   LoopOptions o;
   o.method = method;
@@ -175,13 +193,12 @@ LoopOptions options(const std::string& method) {
 }
 
 TEST(TrainingLoop, CoderCollectsDemosPretrainsTrainsAndEvaluates) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
-  LoopState state;
-  loop.run(&state);
+  Rig rig;
+  rig.run(options("coder"));
+  const FakeStore& store = rig.store;
+  const FakeAgent& agent = rig.agent;
+  const LoopState& state = rig.state;
+  Recorder& recorder = rig.recorder;
 
   EXPECT_EQ(store.demoEpisodes(), 2U);
   EXPECT_EQ(store.demoTransitions(), 6U);  // the expert needs 3 steps
@@ -211,108 +228,78 @@ TEST(TrainingLoop, CoderCollectsDemosPretrainsTrainsAndEvaluates) {
 }
 
 TEST(TrainingLoop, RadSkipsDemosAndPretraining) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
-  LoopOptions o = options("rad");
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
-  LoopState state;
-  loop.run(&state);
-  EXPECT_EQ(store.demoEpisodes(), 0U);
-  EXPECT_EQ(agent.pretrain_steps, 0);
-  EXPECT_EQ(store.size(), 20U);
-  EXPECT_EQ(agent.updates(), 20 - 7);
+  Rig rig;
+  rig.run(options("rad"));
+  EXPECT_EQ(rig.store.demoEpisodes(), 0U);
+  EXPECT_EQ(rig.agent.pretrain_steps, 0);
+  EXPECT_EQ(rig.store.size(), 20U);
+  EXPECT_EQ(rig.agent.updates(), 20 - 7);
 }
 
 // The loop asks every SAC sample for the config's demo share, so a replay
 // node with its own (or no) default cannot change what the config says.
 TEST(TrainingLoop, SacSamplesAskForTheConfigsDemoShare) {
   for (const double share : {0.0, 0.5}) {
-    FakeEnv env;
-    FakeAgent agent;
-    FakeStore store;
-    Recorder recorder;
-    CoderConfig config = smallConfig();
-    config.replay.demo_fraction = share;
-    TrainingLoop loop(&env, &agent, &store, config, options("coder"), &recorder);
-    LoopState state;
-    loop.run(&state);
-    ASSERT_EQ(store.shares.size(), 1U) << "share " << share;
-    EXPECT_EQ(store.shares.begin()->first, share);
-    EXPECT_EQ(store.shares.begin()->second, agent.updates());
+    Rig rig;
+    rig.config.replay.demo_fraction = share;
+    rig.run(options("coder"));
+    const auto& shares = rig.store.shares;
+    ASSERT_EQ(shares.size(), 1U) << "share " << share;
+    EXPECT_EQ(shares.begin()->first, share);
+    EXPECT_EQ(shares.begin()->second, rig.agent.updates());
   }
 }
 
 TEST(TrainingLoop, BehaviourCloningTrainsOnDemosOnly) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("bc"), &recorder);
-  LoopState state;
-  loop.run(&state);
+  Rig rig;
+  rig.run(options("bc"));
   // 6 demo transitions, batch 8: one step per epoch, 3 epochs, each batch all demos.
-  EXPECT_EQ(agent.bc_steps, 3);
-  EXPECT_EQ(store.shares, (std::map<double, int>{{1.0, 3}}));
-  EXPECT_EQ(agent.updates(), 0);
-  EXPECT_EQ(state.episode, 0);
-  EXPECT_EQ(store.size(), 6U);
-  EXPECT_EQ(recorder.evaluations.back(), (std::array<int, 4>{0, 5, 5, 1}));
+  EXPECT_EQ(rig.agent.bc_steps, 3);
+  EXPECT_EQ(rig.store.shares, (std::map<double, int>{{1.0, 3}}));
+  EXPECT_EQ(rig.agent.updates(), 0);
+  EXPECT_EQ(rig.state.episode, 0);
+  EXPECT_EQ(rig.store.size(), 6U);
+  EXPECT_EQ(rig.recorder.evaluations.back(), (std::array<int, 4>{0, 5, 5, 1}));
 }
 
 TEST(TrainingLoop, ResumesWithoutRepeatingFinishedPhases) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
-  LoopState state;
-  state.demos_collected = 2;
-  state.pretrained = true;
-  state.episode = 3;
-  state.next_episode_id = 10;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
-  loop.run(&state);
-  EXPECT_EQ(recorder.episodes["demo"], 0);
-  EXPECT_EQ(agent.pretrain_steps, 0);
-  EXPECT_EQ(recorder.episodes["train"], 1);
-  EXPECT_EQ(store.all.front().episode_id, 10U);
-  TrainingLoop again(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
-  again.run(&state);  // finished: nothing happens
-  EXPECT_EQ(recorder.episodes["train"], 1);
+  Rig rig;
+  rig.state.demos_collected = 2;
+  rig.state.pretrained = true;
+  rig.state.episode = 3;
+  rig.state.next_episode_id = 10;
+  rig.run(options("coder"));
+  EXPECT_EQ(rig.recorder.episodes["demo"], 0);
+  EXPECT_EQ(rig.agent.pretrain_steps, 0);
+  EXPECT_EQ(rig.recorder.episodes["train"], 1);
+  EXPECT_EQ(rig.store.all.front().episode_id, 10U);
+  rig.run(options("coder"));  // finished: nothing happens
+  EXPECT_EQ(rig.recorder.episodes["train"], 1);
 }
 
 // A run resumed from a checkpoint draws its batches from where the
 // interrupted one stood, not again from the seed.
 TEST(TrainingLoop, AResumedRunDrawsWhatAnUninterruptedOneDraws) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore whole;
-  Recorder recorder;
-  TrainingLoop uninterrupted(&env, &agent, &whole, smallConfig(), options("coder"), &recorder);
-  LoopState state;
-  uninterrupted.run(&state);
+  Rig whole;
+  whole.run(options("coder"));
 
-  FakeStore store;
-  Recorder first;
-  TrainingLoop interrupted(&env, &agent, &store, smallConfig(), options("coder"), &first);
-  LoopState partial;
-  interrupted.run(&partial);
+  Rig cut;
+  cut.run(options("coder"));
   // The checkpoint after training episode 2, read back as a new process would.
-  const auto at2 = std::find_if(first.saved.begin(), first.saved.end(),
-                                [](const LoopState& s) { return s.episode == 2; });
-  ASSERT_NE(at2, first.saved.end());
+  const std::vector<LoopState>& saved = cut.recorder.saved;
+  const auto at2 =
+      std::find_if(saved.begin(), saved.end(), [](const LoopState& s) { return s.episode == 2; });
+  ASSERT_NE(at2, saved.end());
   ASSERT_FALSE(at2->rng.empty());
-  LoopState resumed = LoopState::fromText(at2->toText(), "loop_state.txt");
+  cut.state = LoopState::fromText(at2->toText(), "loop_state.txt");
   // The store as it stood then: two demos of 3 steps, two episodes of 5.
-  store.all.resize(6 + 2 * 5);
-  store.draws.clear();
-  TrainingLoop again(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
-  again.run(&resumed);
+  cut.store.all.resize(6 + 2 * 5);
+  cut.store.draws.clear();
+  cut.run(options("coder"));
   // One batch a step from the 8th transition on: 9 drawn before the checkpoint.
-  ASSERT_EQ(whole.draws.size(), 6U + 4 * 5 - 7);
-  const std::vector<std::uint64_t> rest(whole.draws.begin() + 9, whole.draws.end());
-  EXPECT_EQ(store.draws, rest);
+  ASSERT_EQ(whole.store.draws.size(), 6U + 4 * 5 - 7);
+  const std::vector<std::uint64_t> rest(whole.store.draws.begin() + 9, whole.store.draws.end());
+  EXPECT_EQ(cut.store.draws, rest);
 }
 
 // An observer that asks to stop after training episode 2.
@@ -322,15 +309,11 @@ class StopAfterTwo : public Recorder {
 };
 
 TEST(TrainingLoop, StopsAtTheCheckpointTheObserverAsksToStopAt) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
+  Rig rig;
   StopAfterTwo recorder;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("coder"), &recorder);
-  LoopState state;
-  loop.run(&state);
-  EXPECT_EQ(state.episode, 2);
-  EXPECT_FALSE(state.finished);
+  rig.run(options("coder"), &recorder);
+  EXPECT_EQ(rig.state.episode, 2);
+  EXPECT_FALSE(rig.state.finished);
   EXPECT_EQ(recorder.saved.back().episode, 2);
   ASSERT_EQ(recorder.evaluations.size(), 1U);  // the periodic one after 2; no final one
   EXPECT_EQ(recorder.evaluations[0][3], 0);
@@ -345,15 +328,14 @@ LoopOptions actingOptions(const std::string& method, int episodes) {
   return o;
 }
 
-// A fresh loop with a fresh state run to its end on `store`.
+// A fresh loop with a fresh state run to its end on `store`, as a new actor
+// process on a buffer that outlived the last one.
 void runFresh(FakeStore* store, const LoopOptions& o) {
-  FakeEnv env;
-  FakeAgent agent;
-  Recorder recorder;
-  TrainingLoop loop(&env, &agent, store, smallConfig(), o, &recorder);
-  LoopState state;
-  state.demos_collected = static_cast<int>(store->demoEpisodes());
-  loop.run(&state);
+  Rig rig;
+  rig.store = *store;
+  rig.state.demos_collected = static_cast<int>(store->demoEpisodes());
+  rig.run(o);
+  *store = rig.store;
 }
 
 // Episode ids of the stored transitions, in order of first appearance.
@@ -404,32 +386,22 @@ TEST(TrainingLoop, ActorsSharingABufferTakeDisjointEpisodeIds) {
 }
 
 TEST(TrainingLoop, ActingOnlyLoopCollectsDemosAndNeverLearns) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
-  LoopOptions o = actingOptions("coder", 0);  // demonstrations only
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
-  LoopState state;
-  loop.run(&state);
-  EXPECT_EQ(store.demoEpisodes(), 2U);
-  EXPECT_EQ(store.size(), 6U);
-  EXPECT_EQ(agent.pretrain_steps, 0);
-  EXPECT_EQ(agent.updates(), 0);
+  Rig rig;
+  rig.run(actingOptions("coder", 0));  // demonstrations only
+  EXPECT_EQ(rig.store.demoEpisodes(), 2U);
+  EXPECT_EQ(rig.store.size(), 6U);
+  EXPECT_EQ(rig.agent.pretrain_steps, 0);
+  EXPECT_EQ(rig.agent.updates(), 0);
 }
 
 TEST(TrainingLoop, FinalEvaluationRunsOnTheSeedsFinalEvaluationSeedGives) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
+  Rig rig;
   LoopOptions o = options("rad");
   o.seed = 7;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), o, &recorder);
-  LoopState state;
-  loop.run(&state);
-  ASSERT_GE(env.seeds.size(), 5U);
-  const std::vector<std::uint64_t> last(env.seeds.end() - 5, env.seeds.end());
+  rig.run(o);
+  const std::vector<std::uint64_t>& seeds = rig.env.seeds;
+  ASSERT_GE(seeds.size(), 5U);
+  const std::vector<std::uint64_t> last(seeds.end() - 5, seeds.end());
   std::vector<std::uint64_t> expected;
   for (int e = 0; e < 5; ++e) {
     expected.push_back(finalEvaluationSeed(7, e));
@@ -440,35 +412,30 @@ TEST(TrainingLoop, FinalEvaluationRunsOnTheSeedsFinalEvaluationSeedGives) {
 }
 
 TEST(TrainingLoop, EvaluationSeedsAreFixedAndDistinctFromTraining) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
-  TrainingLoop loop(&env, &agent, &store, smallConfig(), options("rad"), &recorder);
+  Rig rig;
+  TrainingLoop loop = rig.loop(options("rad"));
   loop.evaluate(3, 500, 0, false);
   loop.evaluate(3, 500, 0, false);
-  EXPECT_EQ(std::vector<std::uint64_t>(env.seeds.begin(), env.seeds.begin() + 3),
-            std::vector<std::uint64_t>(env.seeds.begin() + 3, env.seeds.end()));
-  EXPECT_EQ(recorder.evaluations[0][1], 3);
-  agent.good = false;
+  const std::vector<std::uint64_t>& seeds = rig.env.seeds;
+  EXPECT_EQ(std::vector<std::uint64_t>(seeds.begin(), seeds.begin() + 3),
+            std::vector<std::uint64_t>(seeds.begin() + 3, seeds.end()));
+  EXPECT_EQ(rig.recorder.evaluations[0][1], 3);
+  rig.agent.good = false;
   EXPECT_EQ(loop.evaluate(3, 500, 0, false), 0);
 }
 
 TEST(TrainingLoop, RejectsBadOptions) {
-  FakeEnv env;
-  FakeAgent agent;
-  FakeStore store;
-  Recorder recorder;
+  Rig rig;
   LoopOptions o = options("sac");
-  EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+  EXPECT_THROW(rig.loop(o), InvalidInput);
   o = options("bc");
   o.demo_episodes = 0;
-  EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+  EXPECT_THROW(rig.loop(o), InvalidInput);
   o = options("coder");
   o.episodes = -1;  // only an acting-only loop may run until stopped
-  EXPECT_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder), InvalidInput);
+  EXPECT_THROW(rig.loop(o), InvalidInput);
   o.learn = false;
-  EXPECT_NO_THROW(TrainingLoop(&env, &agent, &store, smallConfig(), o, &recorder));
+  EXPECT_NO_THROW(rig.loop(o));
 }
 
 // A FakeEnv whose operator takes over on the second and third step.
