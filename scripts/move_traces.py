@@ -12,7 +12,10 @@ lowest its centre went (resting: 0.02 m; lower means pushed into the table),
 where the block started and where the goal was. Then the failures by kind
 (never lifted, lifted and lost, lifted and held), and the successes by where
 the goal was across the tray (y) and along it (x), and by how far the block
-had to go. For traces made with --checkpoint (a q column with values), each
+had to go, and how many episodes stalled: held the block between the
+fingers at the bottom of the workspace box, on the table, for STALL_STEPS
+steps or more in a row (`stall_steps`: the longest such run). For traces
+made with --checkpoint (a q column with values), each
 episode's mean q over its steps and the mean of those by outcome (succeeded,
 lifted and failed, never lifted), which tells whether the critic ranks the
 outcomes. --plot draws each episode's goal and block start on the tray,
@@ -25,6 +28,28 @@ import statistics
 import sys
 
 LIFTED = 0.035  # [m] block centre height: 1.5 cm above resting (0.02)
+# Holding the block at the bottom: aperture of a 4 cm block between the
+# fingers, the tcp within 6 mm of the box's floor (z 0.014) and over the
+# block, the block on the table.
+HELD_APERTURE = (0.036, 0.047)  # [m]
+BOTTOM_Z = 0.02  # [m] tcp height
+OVER_BLOCK = 0.03  # [m] tcp to block centre in the table plane
+STALL_STEPS = 10
+
+
+def stall_steps(rows):
+    """Longest run of steps holding the block at the bottom, or None without the columns."""
+    if not {"aperture", "tcp_x", "tcp_y", "tcp_z"} <= set(rows[0]):
+        return None
+    longest = run = 0
+    for r in rows:
+        v = lambda key: float(r[key])
+        held = (HELD_APERTURE[0] <= v("aperture") <= HELD_APERTURE[1] and v("tcp_z") < BOTTOM_Z
+                and v("block_z") < LIFTED
+                and math.hypot(v("tcp_x") - v("block_x"), v("tcp_y") - v("block_y")) < OVER_BLOCK)
+        run = run + 1 if held else 0
+        longest = max(longest, run)
+    return longest
 
 
 def episode(path):
@@ -58,6 +83,7 @@ def episode(path):
         "goal_x": v(rows[0], "goal_x"),
         "goal_y": v(rows[0], "goal_y"),
         "start_dist": dist[0],
+        "stall_steps": stall_steps(rows),
         "mean_q": statistics.mean(qs) if qs else None,
     }
 
@@ -144,6 +170,11 @@ def main(args):
     sunk = [e for e in eps if e["lowest_z"] < 0.015]
     print(f"block pushed more than 5 mm into the table in {len(sunk)} "
           f"({sum(not e['success'] for e in sunk)} of them failures)")
+    if all(e["stall_steps"] is not None for e in eps):
+        stalled = [e for e in eps if e["stall_steps"] >= STALL_STEPS]
+        print(f"held the block at the bottom for {STALL_STEPS}+ steps in a row: "
+              f"{sum(not e['success'] for e in stalled)} failures, "
+              f"{sum(e['success'] for e in stalled)} successes")
     for key in BANDS:
         print(f"successes by {key}: {bands(eps, key)}")
     if all(e["mean_q"] is not None for e in eps):

@@ -536,6 +536,21 @@ for key in goal_y goal_x start_dist; do
   [ "$(grep "^successes by $key: " <<<"$out" | grep -o ' 1/1' | wc -l)" = 1 ] ||
     fail "move_traces.py: the expert's episode is not in one $key band: $out"
 done
+# The expert closes and lifts at once: no stall. A hand-made episode that
+# holds the block at the bottom for 12 steps and fails stalled, 12 steps.
+grep -qx "held the block at the bottom for 10+ steps in a row: 0 failures, 0 successes" <<<"$out" ||
+  fail "move_traces.py: a stall in the expert's episode: $out"
+{
+  echo "step,tcp_x,tcp_y,tcp_z,aperture,goal_x,goal_y,block_x,block_y,block_z,success"
+  for i in $(seq 0 14); do
+    if [ "$i" -ge 2 ] && [ "$i" -le 13 ]; then z=0.015 a=0.041; else z=0.10 a=0.08; fi
+    echo "$i,0.40,0.00,$z,$a,0.40,0.20,0.40,0.00,0.02,0"
+  done
+} > "$scratch/stall7.csv"
+out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/stall7.csv" 2>&1) &&
+  grep -qx "held the block at the bottom for 10+ steps in a row: 1 failures, 0 successes" <<<"$out" &&
+  grep -q "^7 0 .* 12 -$" <<<"$out" ||
+  fail "move_traces.py on a stalled episode: $out"
 # The expert's trace has no critic values, so no mean q by outcome; the same
 # trace with q = the step number (1-50 after the reset row) has mean q 25.5.
 ! grep -q "^mean q by outcome" <<<"$out" || fail "move_traces.py: mean q without q values: $out"
