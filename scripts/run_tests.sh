@@ -24,6 +24,6 @@ ctest --output-on-failure --timeout 900 "$@" -j"${CTEST_JOBS:-2}" || status=$?
 if [ "$status" -eq 0 ]; then
   rm -rf "$CODER_TEST_TMP"
 else
-  echo "run_tests.sh: the rostests' run directories are kept in $CODER_TEST_TMP" >&2
+  echo "run_tests.sh: the tests' run directories and scratch files are kept in $CODER_TEST_TMP" >&2
 fi
 exit "$status"
