@@ -8,6 +8,7 @@
 #include <torch/serialize/input-archive.h>
 #include <torch/serialize/output-archive.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <random>
@@ -125,6 +126,17 @@ struct SacAgent::Impl {
     }
     Bf16Autocast bf16;
     return net->forward(images);
+  }
+
+  // The cloning term's weight at this update: sac.actor_bc_weight, falling
+  // linearly to 0 over sac.actor_bc_decay_updates updates when that is set.
+  double cloningWeight() const {
+    const double w = cfg.sac.actor_bc_weight;
+    const double span = cfg.sac.actor_bc_decay_updates;
+    if (span <= 0.0) {
+      return w;
+    }
+    return w * std::max(0.0, 1.0 - static_cast<double>(updates) / span);
   }
 
   // Clipped double Q: the lower of the two heads' values of actions `a`
@@ -333,7 +345,8 @@ Metrics SacAgent::update(const Batch& batch) {
     const torch::Tensor zd = m.critic_proj->forward(hd);
     const torch::Tensor q = m.minQ(zd, out.pi);
     actor_loss = (m.alpha().detach() * out.log_pi - q).mean();
-    if (m.cfg.sac.actor_bc_weight > 0.0) {
+    const double bc_weight = m.cloningWeight();
+    if (bc_weight > 0.0) {
       // Q-filtered cloning: only the batch actions the critic rates above the
       // policy's own deterministic action pull the actor's mean toward them.
       torch::Tensor filter;
@@ -346,7 +359,7 @@ Metrics SacAgent::update(const Batch& batch) {
         filter = (q_batch > q_mu).to(torch::kFloat);
       }
       const torch::Tensor cloning = (filter * (out.mu - action).pow(2).sum(1, true)).mean();
-      actor_loss = actor_loss + m.cfg.sac.actor_bc_weight * q.detach().abs().mean() * cloning;
+      actor_loss = actor_loss + bc_weight * q.detach().abs().mean() * cloning;
       metrics["actor_bc_share"] = filter.mean().item<double>();
     }
     alpha_loss = (m.alpha() * (-out.log_pi - m.target_entropy).detach()).mean();
@@ -566,6 +579,7 @@ std::vector<std::uint8_t> SacAgent::exportPolicy(std::uint64_t version) const {
 }
 
 std::int64_t SacAgent::updates() const { return impl_->updates; }
+double SacAgent::cloningWeight() const { return impl_->cloningWeight(); }
 std::int64_t SacAgent::pretrainIterations() const { return impl_->pretrain_iterations; }
 bool SacAgent::pretrained() const { return impl_->pretrained; }
 double SacAgent::alpha() const { return impl_->alpha().item<double>(); }

@@ -5,6 +5,7 @@
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
+//                    [--actor-bc-decay-updates 12000]
 //                    (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
@@ -111,6 +112,8 @@ const Override kOverrides[] = {
      [](coder::core::CoderConfig& c) -> double& { return c.sac.critic_target_max; }},
     {"--actor-bc-weight", "abc", 0.0, 1e6,
      [](coder::core::CoderConfig& c) -> double& { return c.sac.actor_bc_weight; }},
+    {"--actor-bc-decay-updates", "abcd", 0.0, 1e12,
+     [](coder::core::CoderConfig& c) -> double& { return c.sac.actor_bc_decay_updates; }},
 };
 constexpr std::size_t kOverrideCount = sizeof(kOverrides) / sizeof(kOverrides[0]);
 
@@ -137,7 +140,8 @@ const char* const kUsage =
     "usage: coder_experiment --task T --method coder|rad|bc [--demos N] [--seed S] "
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
-    "[--critic-target-max X] [--actor-bc-weight X] [--run-dir D] [--eval-every N] "
+    "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] [--run-dir D] "
+    "[--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kOverrides for an option, or null.
@@ -692,9 +696,11 @@ int main(int argc, char** argv) {
               << "\ncritic_lr: " << config.sac.critic_lr
               << "\ncritic_tau: " << config.sac.critic_tau << "\nactor_lr: " << config.sac.actor_lr
               << "\ncritic_target_max: " << config.sac.critic_target_max
-              << "\nactor_bc_weight: " << config.sac.actor_bc_weight << "\nseed: " << args.seed
-              << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
-              << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
+              << "\nactor_bc_weight: " << config.sac.actor_bc_weight
+              << "\nactor_bc_decay_updates: " << config.sac.actor_bc_decay_updates
+              << "\nseed: " << args.seed << "\nthreads: " << config.threads
+              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
+              << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode

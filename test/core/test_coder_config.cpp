@@ -45,6 +45,7 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_EQ(c.sac.critic_loss_window, d.sac.critic_loss_window);
   EXPECT_DOUBLE_EQ(c.sac.critic_target_max, d.sac.critic_target_max);
   EXPECT_DOUBLE_EQ(c.sac.actor_bc_weight, d.sac.actor_bc_weight);
+  EXPECT_DOUBLE_EQ(c.sac.actor_bc_decay_updates, d.sac.actor_bc_decay_updates);
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {
@@ -63,6 +64,9 @@ TEST(CoderConfig, RejectsOutOfRangeValues) {
             std::string::npos);
   EXPECT_NE(errorOf("sac:\n  actor_bc_weight: -0.4\n").find("key 'sac.actor_bc_weight'"),
             std::string::npos);
+  EXPECT_NE(
+      errorOf("sac:\n  actor_bc_decay_updates: -1\n").find("key 'sac.actor_bc_decay_updates'"),
+      std::string::npos);
   EXPECT_NE(errorOf("device: gpu\n").find("not one of: cpu, cuda"), std::string::npos);
   EXPECT_NE(errorOf("precision: fp16\n").find("not one of: fp32, bf16, auto"), std::string::npos);
 }

@@ -459,9 +459,10 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
   // values it, so the cloning term pulls the actor's mean onto it; without the
   // term the actor climbs the critic elsewhere.
   const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
-  auto farthest = [&](double weight) {
+  auto farthest = [&](double weight, double decay_updates) {
     core::CoderConfig c = tinyConfig(9);
     c.sac.actor_bc_weight = weight;
+    c.sac.actor_bc_decay_updates = decay_updates;
     SacAgent agent(c);
     DotBandit task(32, 9);
     double share = 0.0;
@@ -476,8 +477,8 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
         share = core::metric(m, "actor_bc_share");
       }
     }
-    if (weight == 0.0) {
-      EXPECT_TRUE(std::isnan(share)) << "no cloning, no share";
+    if (weight == 0.0 || decay_updates > 0.0) {
+      EXPECT_TRUE(std::isnan(share)) << "no cloning (or none left), no share";
     }
     float worst = 0.0F;
     for (int i = 0; i < 10; ++i) {
@@ -488,10 +489,14 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
     }
     return worst;
   };
-  const float cloned = farthest(0.4);
-  const float own = farthest(0.0);
+  const float cloned = farthest(0.4, 0.0);
+  const float own = farthest(0.0, 0.0);
   EXPECT_LT(cloned, 0.25F);  // 0.14 measured; 0.65 without the term
   EXPECT_GT(own, 0.3F);
+  // A term that decays over the first 20 of the 300 updates leaves the actor
+  // to SAC for the rest: it ends where the actor without the term does.
+  const float let_go = farthest(0.4, 20.0);
+  EXPECT_GT(let_go, 0.3F) << "cloned " << cloned << ", own " << own;
 
   // On the bandit (random actions, paid where they point at the dot) the term
   // leaves the learning to SAC, and a batch of actions that point away from
@@ -523,6 +528,40 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
     agent.update(task.batch(32));
   }
   EXPECT_LT(core::metric(agent.update(away), "actor_bc_share"), 0.1);
+}
+
+TEST_F(SacAgentTest, TheCloningWeightFallsLinearlyOverItsDecayAndResumesWithTheAgent) {
+  core::CoderConfig c = tinyConfig(3);
+  c.sac.actor_bc_weight = 0.4;
+  c.sac.actor_bc_decay_updates = 10.0;
+  SacAgent agent(c);
+  DotBandit task(32, 3);
+  EXPECT_DOUBLE_EQ(agent.cloningWeight(), 0.4);
+  for (int i = 0; i < 4; ++i) {
+    agent.update(task.batch(8));
+  }
+  EXPECT_NEAR(agent.cloningWeight(), 0.24, 1e-12);  // 0.4 * (1 - 4 / 10)
+  const std::string path = tempPath("decaying_cloning.pt");
+  agent.save(path);
+  SacAgent resumed(c);
+  resumed.load(path);
+  EXPECT_NEAR(resumed.cloningWeight(), 0.24, 1e-12) << "the schedule follows the saved updates";
+  std::remove(path.c_str());
+  bool cloned_on_an_actor_step = false;
+  for (int i = 4; i < 14; ++i) {
+    const core::Metrics m = agent.update(task.batch(8));
+    if (i % 2 == 0 && i < 10) {
+      cloned_on_an_actor_step =
+          cloned_on_an_actor_step || !std::isnan(core::metric(m, "actor_bc_share"));
+    }
+    if (i % 2 == 0 && i >= 10) {
+      EXPECT_TRUE(std::isnan(core::metric(m, "actor_bc_share"))) << "update " << i;
+    }
+  }
+  EXPECT_TRUE(cloned_on_an_actor_step);
+  EXPECT_DOUBLE_EQ(agent.cloningWeight(), 0.0);
+  c.sac.actor_bc_decay_updates = 0.0;
+  EXPECT_DOUBLE_EQ(SacAgent(c).cloningWeight(), 0.4) << "no decay: the weight stays";
 }
 
 TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {

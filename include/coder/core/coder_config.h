@@ -67,6 +67,12 @@ struct SacConfig {
   /// the actor from copying actions its critic values less than its own, and
   /// the factor mean|Q| keeps the term's share as the critic's scale grows.
   double actor_bc_weight = 0.0;
+  /// Updates over which the cloning term's weight falls linearly from
+  /// actor_bc_weight to 0 (weight * max(0, 1 - updates / this)), 0 = no
+  /// decay: the term guides the early policy and then leaves it to SAC, so
+  /// a policy that outgrows the demos is not held to them. A count, kept as a
+  /// double like the other fields a run may override from the command line.
+  double actor_bc_decay_updates = 0.0;
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;

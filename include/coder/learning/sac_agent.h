@@ -49,7 +49,7 @@ class SacAgent : public core::Agent {
   /// actor_loss, alpha, alpha_loss, entropy (of the Gaussian before tanh) and
   /// policy_entropy (-E[log pi] of the squashed policy over the batch: what
   /// the temperature steers towards -|A|; below entropy in expectation),
-  /// and with sac.actor_bc_weight actor_bc_share (the share of the batch whose
+  /// and while cloningWeight() > 0 actor_bc_share (the share of the batch whose
   /// action the critic rates above the policy's, which the actor is cloned to).
   /// @throws InvalidInput when the batch is malformed or holds NaN/inf, or a
   ///         loss is not finite; the weights are then left untouched.
@@ -81,6 +81,9 @@ class SacAgent : public core::Agent {
   std::vector<std::uint8_t> exportPolicy(std::uint64_t version) const;
 
   std::int64_t updates() const override;
+  /// The cloning term's weight the next update uses: sac.actor_bc_weight,
+  /// falling linearly to 0 over sac.actor_bc_decay_updates updates if set.
+  double cloningWeight() const;
   std::int64_t pretrainIterations() const;
   bool pretrained() const override;
   double alpha() const;
