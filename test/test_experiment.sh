@@ -464,7 +464,8 @@ out=$("$contacts" --task pickup --seed 6 --trace "$scratch/trace_p.csv" 2>&1) ||
 cut -d, -f1-12 "$scratch/trace_p.csv" > "$scratch/trace_noblock.csv"
 for bad in "--task pickup --seed 5 --trace $scratch/trace_noblock.csv:no 'block_x' column" \
   "--task reach --seed 5 --trace $scratch/trace_p.csv:only pickup and move have a block" \
-  "--task pickup --trace $scratch/trace_p.csv:either --seed or --run-seed with --final-scene"; do
+  "--task pickup --trace $scratch/trace_p.csv:either --seed or --run-seed with --final-scene" \
+  "--task pickup --trace $scratch/trace_p.csv --run-seed 2:--run-seed and --final-scene go together"; do
   status=0
   out=$("$contacts" ${bad%%:*} 2>&1) || status=$?
   [ "$status" -eq 2 ] && grep -qF -- "${bad#*:}" <<<"$out" ||

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "coder/core/training_loop.h"
+
 namespace coder {
 namespace core {
 
@@ -67,9 +69,35 @@ double CommandLine::realIn(double lo, double hi) {
 
 void CommandLine::unknown() const { throw UsageError("unknown option " + option_); }
 
+bool SceneChoice::read(CommandLine& cl) {
+  const std::string& key = cl.option();
+  if (key == "--seed") {
+    seed_ = cl.integerIn(0, 4294967295LL);
+  } else if (key == "--run-seed") {
+    run_seed_ = cl.integerIn(0, 4294967295LL);
+  } else if (key == "--final-scene") {
+    final_scene_ = cl.integerIn(0, 100000);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::uint64_t SceneChoice::resetSeed(std::uint64_t fallback) const {
+  if ((run_seed_ >= 0) != (final_scene_ >= 0) || (final_scene_ >= 0 && seed_ >= 0)) {
+    throw UsageError("--run-seed and --final-scene go together and replace --seed");
+  }
+  if (final_scene_ >= 0) {
+    return finalEvaluationSeed(static_cast<std::uint64_t>(run_seed_),
+                               static_cast<int>(final_scene_));
+  }
+  return seed_ >= 0 ? static_cast<std::uint64_t>(seed_) : fallback;
+}
+
 std::optional<int> readCommandLine(int argc, const char* const* argv, const std::string& tool,
                                    const std::string& usage,
-                                   const std::function<void(CommandLine&)>& read) {
+                                   const std::function<void(CommandLine&)>& read,
+                                   const std::function<void()>& check) {
   CommandLine cl(argc, argv);
   try {
     while (cl.next()) {
@@ -78,6 +106,9 @@ std::optional<int> readCommandLine(int argc, const char* const* argv, const std:
         return 0;
       }
       read(cl);
+    }
+    if (check) {
+      check();
     }
   } catch (const UsageError& e) {
     std::fprintf(stderr, "%s: %s\n%s", tool.c_str(), e.what(), usage.c_str());

@@ -32,10 +32,10 @@
 #include <string>
 #include <vector>
 
+#include "coder/core/action.h"
 #include "coder/core/coder_config.h"
 #include "coder/core/command_line.h"
 #include "coder/core/error.h"
-#include "coder/core/training_loop.h"
 #include "coder/learning/policy.h"
 #include "coder/learning/sac_agent.h"
 #include "coder/learning/torch_runtime.h"
@@ -145,25 +145,20 @@ int main(int argc, char** argv) {
   std::string checkpoint;
   std::string trace_path;
   std::string config_path = std::string(CODER_SOURCE_DIR) + "/config/coder.yaml";
+  coder::core::SceneChoice scene;
   std::uint64_t seed = 0;
-  bool seed_given = false;
-  long long run_seed = -1;
-  long long final_scene = -1;
   int every = 5;
   int scale = 3;
   bool revision_only = false;
   const auto status = coder::core::readCommandLine(
-      argc, argv, "coder_sim_view", kUsage, [&](coder::core::CommandLine& cl) {
+      argc, argv, "coder_sim_view", kUsage,
+      [&](coder::core::CommandLine& cl) {
+        if (scene.read(cl)) {
+          return;  // --seed, --run-seed or --final-scene
+        }
         const std::string& key = cl.option();
         if (key == "--task") {
           task = cl.value();
-        } else if (key == "--seed") {
-          seed = static_cast<std::uint64_t>(cl.integerIn(0, 4294967295LL));
-          seed_given = true;
-        } else if (key == "--run-seed") {
-          run_seed = cl.integerIn(0, 4294967295LL);
-        } else if (key == "--final-scene") {
-          final_scene = cl.integerIn(0, 100000);
         } else if (key == "--policy") {
           policy = cl.value();
           policy_given = true;
@@ -186,7 +181,8 @@ int main(int argc, char** argv) {
         } else {
           cl.unknown();
         }
-      });
+      },
+      [&] { seed = scene.resetSeed(0); });
   if (status) {
     return *status;
   }
@@ -207,12 +203,6 @@ int main(int argc, char** argv) {
     }
     return 0;
   }
-  if ((run_seed >= 0) != (final_scene >= 0) || (final_scene >= 0 && seed_given)) {
-    std::fprintf(stderr,
-                 "coder_sim_view: --run-seed and --final-scene go together and replace --seed\n%s",
-                 kUsage);
-    return 2;
-  }
   const bool scripted = policy == "expert" || policy == "random";
   if (!checkpoint.empty() && policy_given && !scripted) {
     std::fprintf(stderr,
@@ -225,10 +215,6 @@ int main(int argc, char** argv) {
   // The checkpoint acts unless a scripted policy was asked for.
   const bool checkpoint_acts = !checkpoint.empty() && !policy_given;
   std::string shown = policy;  // what acts, as the outcome line names it
-  if (final_scene >= 0) {
-    seed = coder::core::finalEvaluationSeed(static_cast<std::uint64_t>(run_seed),
-                                            static_cast<int>(final_scene));
-  }
   try {
     // A trained actor: an exported policy file or a checkpoint's agent.
     std::unique_ptr<coder::learning::Policy> trained_policy;

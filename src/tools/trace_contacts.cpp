@@ -24,7 +24,6 @@
 
 #include "coder/core/command_line.h"
 #include "coder/core/error.h"
-#include "coder/core/training_loop.h"
 #include "coder/sim/xarm_sim.h"
 
 namespace {
@@ -114,43 +113,37 @@ int main(int argc, char** argv) {
   std::string task;
   std::string trace_path;
   std::string root = CODER_SOURCE_DIR;
-  long long seed = -1;
-  long long run_seed = -1;
-  long long final_scene = -1;
-  const auto status = coder::core::readCommandLine(argc, argv, "coder_trace_contacts", kUsage,
-                                                   [&](coder::core::CommandLine& cl) {
-                                                     const std::string& key = cl.option();
-                                                     if (key == "--task") {
-                                                       task = cl.value();
-                                                     } else if (key == "--trace") {
-                                                       trace_path = cl.value();
-                                                     } else if (key == "--seed") {
-                                                       seed = cl.integerIn(0, 4294967295LL);
-                                                     } else if (key == "--run-seed") {
-                                                       run_seed = cl.integerIn(0, 4294967295LL);
-                                                     } else if (key == "--final-scene") {
-                                                       final_scene = cl.integerIn(0, 100000);
-                                                     } else if (key == "--root") {
-                                                       root = cl.value();
-                                                     } else {
-                                                       cl.unknown();
-                                                     }
-                                                   });
+  coder::core::SceneChoice scene;
+  std::uint64_t reset_seed = 0;
+  const auto status = coder::core::readCommandLine(
+      argc, argv, "coder_trace_contacts", kUsage,
+      [&](coder::core::CommandLine& cl) {
+        if (scene.read(cl)) {
+          return;  // --seed, --run-seed or --final-scene
+        }
+        const std::string& key = cl.option();
+        if (key == "--task") {
+          task = cl.value();
+        } else if (key == "--trace") {
+          trace_path = cl.value();
+        } else if (key == "--root") {
+          root = cl.value();
+        } else {
+          cl.unknown();
+        }
+      },
+      [&] {
+        if (task != "pickup" && task != "move") {
+          throw coder::core::UsageError("--task '" + task + "': only pickup and move have a block");
+        }
+        if (trace_path.empty() || !scene.given()) {
+          throw coder::core::UsageError(
+              "give --trace and either --seed or --run-seed with --final-scene");
+        }
+        reset_seed = scene.resetSeed(0);
+      });
   if (status) {
     return *status;
-  }
-  if (task != "pickup" && task != "move") {
-    std::fprintf(stderr, "coder_trace_contacts: --task '%s': only pickup and move have a block\n%s",
-                 task.c_str(), kUsage);
-    return 2;
-  }
-  const bool scene_given = run_seed >= 0 && final_scene >= 0;
-  if (trace_path.empty() || (run_seed >= 0) != (final_scene >= 0) || (seed >= 0) == scene_given) {
-    std::fprintf(stderr,
-                 "coder_trace_contacts: give --trace and either --seed or --run-seed with "
-                 "--final-scene\n%s",
-                 kUsage);
-    return 2;
   }
   std::vector<TraceStep> steps;
   try {
@@ -159,10 +152,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "coder_trace_contacts: %s\n", e.what());
     return 2;
   }
-  const std::uint64_t reset_seed =
-      scene_given ? coder::core::finalEvaluationSeed(static_cast<std::uint64_t>(run_seed),
-                                                     static_cast<int>(final_scene))
-                  : static_cast<std::uint64_t>(seed);
   try {
     auto sim = coder::sim::XarmSim::fromPackage(root, task, false);
     sim->reset(reset_seed);

@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "coder/core/command_line.h"
+#include "coder/core/training_loop.h"
 
 namespace coder {
 namespace core {
@@ -138,6 +140,67 @@ TEST(ReadCommandLine, HandsEveryOptionToTheToolAndGoesOn) {
   EXPECT_FALSE(status.has_value());
   EXPECT_EQ(seed, 4);
   EXPECT_TRUE(fast);
+}
+
+// The reset seed a SceneChoice reads from `args`, or its UsageError's message.
+std::string sceneOf(const std::vector<const char*>& args) {
+  SceneChoice scene;
+  std::uint64_t seed = 0;
+  const std::string error = errorOf(args, [&](CommandLine& cl) {
+    if (!scene.read(cl)) {
+      cl.unknown();
+    }
+  });
+  if (!error.empty()) {
+    return error;
+  }
+  try {
+    seed = scene.resetSeed(77);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return (scene.given() ? "given " : "default ") + std::to_string(seed);
+}
+
+TEST(SceneChoice, NamesASceneBySeedOrByARunsFinalEvaluation) {
+  EXPECT_EQ(sceneOf({}), "default 77");
+  EXPECT_EQ(sceneOf({"--seed", "5"}), "given 5");
+  EXPECT_EQ(sceneOf({"--run-seed", "3", "--final-scene", "7"}),
+            "given " + std::to_string(finalEvaluationSeed(3, 7)));
+  EXPECT_EQ(sceneOf({"--final-scene", "7", "--run-seed", "3"}),
+            "given " + std::to_string(finalEvaluationSeed(3, 7)));
+  EXPECT_NE(finalEvaluationSeed(3, 7), finalEvaluationSeed(3, 8));
+  const std::string together = "--run-seed and --final-scene go together and replace --seed";
+  EXPECT_EQ(sceneOf({"--run-seed", "3"}), together);
+  EXPECT_EQ(sceneOf({"--final-scene", "0"}), together);
+  EXPECT_EQ(sceneOf({"--seed", "1", "--run-seed", "3", "--final-scene", "0"}), together);
+  EXPECT_EQ(sceneOf({"--final-scene", "-1"}), "option --final-scene: -1 is outside [0, 100000]");
+  EXPECT_EQ(sceneOf({"--seed", "x"}), "option --seed: 'x' is not a whole number");
+  EXPECT_EQ(sceneOf({"--scale", "2"}), "unknown option --scale");
+}
+
+TEST(ReadCommandLine, RunsTheCheckAfterTheLastOptionAndReportsItsError) {
+  std::vector<const char*> argv{"tool", "--seed", "4"};
+  std::vector<std::string> order;
+  testing::internal::CaptureStderr();
+  const auto status = readCommandLine(
+      3, argv.data(), "coder_tool", "usage: coder_tool\n",
+      [&](CommandLine& cl) {
+        order.push_back(cl.option());
+        cl.integerIn(0, 9);
+      },
+      [&] {
+        order.push_back("check");
+        throw UsageError("--seed wants --task");
+      });
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "coder_tool: --seed wants --task\nusage: coder_tool\n");
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+  EXPECT_EQ(order, (std::vector<std::string>{"--seed", "check"}));
+  EXPECT_FALSE(readCommandLine(3, argv.data(), "coder_tool", "", [](CommandLine& cl) {
+                 cl.integerIn(0, 9);
+               }).has_value());
 }
 
 TEST(ReadCommandLine, PrintsTheUsageForHelpAndExitsZero) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -68,15 +69,45 @@ class CommandLine {
   std::string option_;
 };
 
+/// The scene a simulator tool starts from, named by --seed S (the reset seed
+/// itself) or by --run-seed S --final-scene E (scene E, from 0, of the final
+/// evaluation of a run trained with seed S: finalEvaluationSeed(S, E)).
+///
+///   SceneChoice scene;
+///   ... in the read callback: if (!scene.read(cl)) { other options }
+///   const std::uint64_t seed = scene.resetSeed(0);  // 0 when none was named
+class SceneChoice {
+ public:
+  /// Takes the option `cl` is on when it is --seed, --run-seed or
+  /// --final-scene (with its value); false for any other option.
+  /// @throws UsageError for a value that is not a whole number in range.
+  bool read(CommandLine& cl);
+
+  /// Whether the command line named a scene either way.
+  bool given() const { return seed_ >= 0 || run_seed_ >= 0 || final_scene_ >= 0; }
+
+  /// The reset seed of the scene named, or `fallback` when none was.
+  /// @throws UsageError "--run-seed and --final-scene go together and replace
+  ///         --seed" when one comes without the other or with --seed.
+  std::uint64_t resetSeed(std::uint64_t fallback) const;
+
+ private:
+  long long seed_ = -1;
+  long long run_seed_ = -1;
+  long long final_scene_ = -1;
+};
+
 /// A tool's whole command line: calls `read` once per argument (option()
-/// set; it takes values and calls unknown() for what it does not know).
-/// --help or -h prints `usage` on stdout; a UsageError prints
+/// set; it takes values and calls unknown() for what it does not know), then
+/// `check` (if given) once, which throws UsageError for options that do not
+/// go together. --help or -h prints `usage` on stdout; a UsageError prints
 /// "<tool>: <message>" and `usage` on stderr.
 /// @return the status the tool exits with, 0 after --help and 2 after an
 ///         error, or nothing when the command line was read and the tool goes on.
 std::optional<int> readCommandLine(int argc, const char* const* argv, const std::string& tool,
                                    const std::string& usage,
-                                   const std::function<void(CommandLine&)>& read);
+                                   const std::function<void(CommandLine&)>& read,
+                                   const std::function<void()>& check = nullptr);
 
 }  // namespace core
 }  // namespace coder
