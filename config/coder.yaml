@@ -56,6 +56,7 @@ sac:
   actor_bc_weight: 0       # Q-filtered cloning of the batch's actions in the actor's loss, 0 = none
                            # (SAC's own loss, as the paper); a probe on move (docs/RESULTS.md)
   actor_bc_decay_updates: 0 # [updates] over which that weight falls linearly to 0, 0 = it stays
+  actor_bc_demos_only: false # clone only the batch's demo transitions (else any the critic prefers)
 
 pretrain:
   enabled: true

@@ -80,11 +80,11 @@ for method in coder rad bc; do
   dir=$scratch/$method
   # The CoDER run also overrides the critic's learning rate, target rate and
   # target bound, the actor's learning rate and its cloning term (with a
-  # decay far longer than the run, so every row clones).
+  # decay far longer than the run, so every row clones, demos only).
   overrides=()
   [ "$method" != coder ] ||
     overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
-      --actor-bc-weight 0.4 --actor-bc-decay-updates 100000)
+      --actor-bc-weight 0.4 --actor-bc-decay-updates 100000 --actor-bc-demos-only)
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
@@ -124,7 +124,9 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_weight: 0.4$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_weight: 0$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_bc_decay_updates: 100000$" "$scratch/coder/summary.yaml" &&
-  grep -q "^actor_bc_decay_updates: 0$" "$scratch/rad/summary.yaml" ||
+  grep -q "^actor_bc_decay_updates: 0$" "$scratch/rad/summary.yaml" &&
+  grep -q "^actor_bc_demos_only: true$" "$scratch/coder/summary.yaml" &&
+  grep -q "^actor_bc_demos_only: false$" "$scratch/rad/summary.yaml" ||
   fail "summary.yaml does not give the critic and actor settings in effect"
 # Without --run-dir a run is named after its task, method, demos, precision
 # and overrides, the overrides in a fixed order whatever the command line's

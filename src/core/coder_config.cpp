@@ -92,6 +92,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("critic_target_max", &c.sac.critic_target_max, 0.0, 1e12);
   sac.read("actor_bc_weight", &c.sac.actor_bc_weight, 0.0, 1e6);
   sac.read("actor_bc_decay_updates", &c.sac.actor_bc_decay_updates, 0.0, 1e12);
+  sac.read("actor_bc_demos_only", &c.sac.actor_bc_demos_only);
 
   const YamlReader pre = reader.section("pretrain");
   pre.read("enabled", &c.pretrain.enabled);

@@ -139,6 +139,16 @@ struct SacAgent::Impl {
     return w * std::max(0.0, 1.0 - static_cast<double>(updates) / span);
   }
 
+  // N x 1: 1 for the batch's demonstration transitions, 0 for the rest (all
+  // 0 when the batch does not say).
+  torch::Tensor demoMask(const Batch& b) const {
+    if (b.is_demo.empty()) {
+      return torch::zeros({b.size, 1}, torch::TensorOptions().device(device));
+    }
+    return torch::from_blob(const_cast<std::uint8_t*>(b.is_demo.data()), {b.size, 1}, torch::kUInt8)
+        .to(device, torch::kFloat);
+  }
+
   // Clipped double Q: the lower of the two heads' values of actions `a`
   // in projected features `z`, of the online heads or the target ones.
   torch::Tensor minQ(const torch::Tensor& z, const torch::Tensor& a) {
@@ -229,6 +239,10 @@ struct SacAgent::Impl {
       if (!std::isfinite(b.rewards[i])) {
         throw InvalidInput("batch.rewards[" + std::to_string(i) + "] is not finite");
       }
+    }
+    if (!b.is_demo.empty() && b.is_demo.size() != n) {
+      throw InvalidInput("batch.is_demo: expected " + std::to_string(n) + " flags or none, got " +
+                         std::to_string(b.is_demo.size()));
     }
   }
 
@@ -357,6 +371,9 @@ Metrics SacAgent::update(const Batch& batch) {
         const torch::Tensor mu = out.mu.detach();
         const torch::Tensor q_mu = m.minQ(zd, mu);
         filter = (q_batch > q_mu).to(torch::kFloat);
+        if (m.cfg.sac.actor_bc_demos_only) {
+          filter = filter * m.demoMask(batch);
+        }
       }
       const torch::Tensor cloning = (filter * (out.mu - action).pow(2).sum(1, true)).mean();
       actor_loss = actor_loss + bc_weight * q.detach().abs().mean() * cloning;

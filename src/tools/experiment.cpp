@@ -5,7 +5,7 @@
 //                    [--no-pretrain] [--no-aug] [--precision bf16] [--updates-per-step 4]
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
-//                    [--actor-bc-decay-updates 12000]
+//                    [--actor-bc-decay-updates 12000] [--actor-bc-demos-only]
 //                    (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
@@ -125,6 +125,7 @@ struct Args {
   int episodes = 80;
   bool pretrain = true;
   bool augment = true;
+  bool bc_demos_only = false;     // --actor-bc-demos-only
   std::string precision;          // empty: the config's
   std::vector<double> overrides;  // one per kOverrides entry; negative: the config's
   int threads = 0;                // 0: the config's
@@ -140,7 +141,8 @@ const char* const kUsage =
     "usage: coder_experiment --task T --method coder|rad|bc [--demos N] [--seed S] "
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
-    "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] [--run-dir D] "
+    "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
+    "[--actor-bc-demos-only] [--run-dir D] "
     "[--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
@@ -175,6 +177,8 @@ Args parse(int argc, char** argv) {
           a.pretrain = false;
         } else if (key == "--no-aug") {
           a.augment = false;
+        } else if (key == "--actor-bc-demos-only") {
+          a.bc_demos_only = true;
         } else if (key == "--precision") {
           a.precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
         } else if (const Override* o = findOverride(key)) {
@@ -215,6 +219,7 @@ Args parse(int argc, char** argv) {
         a.run_dir += value;
       }
     }
+    a.run_dir += (a.bc_demos_only ? "_abcdemos" : "");
     a.run_dir += "_s" + std::to_string(a.seed);
   }
   return a;
@@ -568,6 +573,9 @@ int main(int argc, char** argv) {
     coder::core::CoderConfig config = coder::core::CoderConfig::load(args.config);
     config.seed = static_cast<int>(args.seed);
     config.augmentation.random_crop = args.augment;
+    if (args.bc_demos_only) {
+      config.sac.actor_bc_demos_only = true;
+    }
     if (!args.precision.empty()) {
       config.precision = args.precision;
     }
@@ -698,6 +706,7 @@ int main(int argc, char** argv) {
               << "\ncritic_target_max: " << config.sac.critic_target_max
               << "\nactor_bc_weight: " << config.sac.actor_bc_weight
               << "\nactor_bc_decay_updates: " << config.sac.actor_bc_decay_updates
+              << "\nactor_bc_demos_only: " << (config.sac.actor_bc_demos_only ? "true" : "false")
               << "\nseed: " << args.seed << "\nthreads: " << config.threads
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
               << "\nupdates: " << agent.updates()

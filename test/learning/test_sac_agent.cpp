@@ -459,10 +459,13 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
   // values it, so the cloning term pulls the actor's mean onto it; without the
   // term the actor climbs the critic elsewhere.
   const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
-  auto farthest = [&](double weight, double decay_updates) {
+  // demos: -1 leaves batch.is_demo empty, 0 / 1 flags every transition so,
+  // and the term then clones demonstrations only.
+  auto farthest = [&](double weight, double decay_updates, int demos = -1) {
     core::CoderConfig c = tinyConfig(9);
     c.sac.actor_bc_weight = weight;
     c.sac.actor_bc_decay_updates = decay_updates;
+    c.sac.actor_bc_demos_only = demos >= 0;
     SacAgent agent(c);
     DotBandit task(32, 9);
     double share = 0.0;
@@ -470,6 +473,9 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
       Batch b = task.batch(32);
       for (int k = 0; k < b.size; ++k) {
         std::copy(taught.begin(), taught.end(), b.actions.begin() + 4 * k);
+      }
+      if (demos >= 0) {
+        b.is_demo.assign(static_cast<std::size_t>(b.size), static_cast<std::uint8_t>(demos));
       }
       b.rewards.assign(b.rewards.size(), 1.0F);
       const core::Metrics m = agent.update(b);
@@ -497,6 +503,10 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
   // to SAC for the rest: it ends where the actor without the term does.
   const float let_go = farthest(0.4, 20.0);
   EXPECT_GT(let_go, 0.3F) << "cloned " << cloned << ", own " << own;
+  // Cloning demonstrations only: the same batch copied when it is demos,
+  // not when it is the agent's own.
+  EXPECT_LT(farthest(0.4, 0.0, 1), 0.25F);
+  EXPECT_GT(farthest(0.4, 0.0, 0), 0.3F);
 
   // On the bandit (random actions, paid where they point at the dot) the term
   // leaves the learning to SAC, and a batch of actions that point away from
@@ -581,6 +591,16 @@ TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {
   b = task.batch(4);
   b.next_obs.resize(10);
   EXPECT_THROW(agent.update(b), InvalidInput);
+  b = task.batch(4);
+  b.is_demo.assign(3, 1);
+  try {
+    agent.update(b);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("batch.is_demo: expected 4 flags or none, got 3"),
+              std::string::npos)
+        << e.what();
+  }
   try {
     agent.act(std::vector<std::uint8_t>(100), true);
     FAIL();

@@ -73,6 +73,11 @@ struct SacConfig {
   /// a policy that outgrows the demos is not held to them. A count, kept as a
   /// double like the other fields a run may override from the command line.
   double actor_bc_decay_updates = 0.0;
+  /// Whether the cloning term copies only the batch's demonstration
+  /// transitions (batch.is_demo), as behaviour cloning from demos does,
+  /// rather than every transition the critic rates above the policy (the
+  /// agent's own earlier actions too).
+  bool actor_bc_demos_only = false;
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;
