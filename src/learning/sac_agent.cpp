@@ -378,6 +378,10 @@ Metrics SacAgent::update(const Batch& batch) {
       const torch::Tensor cloning = (filter * (out.mu - action).pow(2).sum(1, true)).mean();
       actor_loss = actor_loss + bc_weight * q.detach().abs().mean() * cloning;
       metrics["actor_bc_share"] = filter.mean().item<double>();
+    } else if (m.cfg.sac.actor_bc_weight > 0.0) {
+      // The term has decayed away: a NaN share says so (the loop's logs keep
+      // the last value of a metric that an update leaves out).
+      metrics["actor_bc_share"] = std::nan("");
     }
     alpha_loss = (m.alpha() * (-out.log_pi - m.target_entropy).detach()).mean();
     // The Gaussian's entropy before tanh, and the squashed policy's, -E[log pi]

@@ -565,7 +565,9 @@ TEST_F(SacAgentTest, TheCloningWeightFallsLinearlyOverItsDecayAndResumesWithTheA
           cloned_on_an_actor_step || !std::isnan(core::metric(m, "actor_bc_share"));
     }
     if (i % 2 == 0 && i >= 10) {
-      EXPECT_TRUE(std::isnan(core::metric(m, "actor_bc_share"))) << "update " << i;
+      // Reported as NaN, not left out: logs keep a left-out metric's last value.
+      ASSERT_EQ(m.count("actor_bc_share"), 1U) << "update " << i;
+      EXPECT_TRUE(std::isnan(m.at("actor_bc_share"))) << "update " << i;
     }
   }
   EXPECT_TRUE(cloned_on_an_actor_step);

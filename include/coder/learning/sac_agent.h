@@ -49,8 +49,9 @@ class SacAgent : public core::Agent {
   /// actor_loss, alpha, alpha_loss, entropy (of the Gaussian before tanh) and
   /// policy_entropy (-E[log pi] of the squashed policy over the batch: what
   /// the temperature steers towards -|A|; below entropy in expectation),
-  /// and while cloningWeight() > 0 actor_bc_share (the share of the batch whose
-  /// action the critic rates above the policy's, which the actor is cloned to).
+  /// and with sac.actor_bc_weight actor_bc_share (the share of the batch whose
+  /// action the critic rates above the policy's, which the actor is cloned to;
+  /// NaN once sac.actor_bc_decay_updates has brought the weight to 0).
   /// @throws InvalidInput when the batch is malformed or holds NaN/inf, or a
   ///         loss is not finite; the weights are then left untouched.
   Metrics update(const Batch& batch) override;
