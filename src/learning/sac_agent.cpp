@@ -139,14 +139,20 @@ struct SacAgent::Impl {
     return w * std::max(0.0, 1.0 - static_cast<double>(updates) / span);
   }
 
+  // A batch's per-transition flags (n of them, 0 or 1) as an n x 1 float
+  // column on the device.
+  torch::Tensor flagColumn(const std::vector<std::uint8_t>& flags, int n) const {
+    return torch::from_blob(const_cast<std::uint8_t*>(flags.data()), {n, 1}, torch::kUInt8)
+        .to(device, torch::kFloat);
+  }
+
   // N x 1: 1 for the batch's demonstration transitions, 0 for the rest (all
   // 0 when the batch does not say).
   torch::Tensor demoMask(const Batch& b) const {
     if (b.is_demo.empty()) {
       return torch::zeros({b.size, 1}, torch::TensorOptions().device(device));
     }
-    return torch::from_blob(const_cast<std::uint8_t*>(b.is_demo.data()), {b.size, 1}, torch::kUInt8)
-        .to(device, torch::kFloat);
+    return flagColumn(b.is_demo, b.size);
   }
 
   // Clipped double Q: the lower of the two heads' values of actions `a`
@@ -322,10 +328,7 @@ Metrics SacAgent::update(const Batch& batch) {
           .to(m.device);
   const torch::Tensor reward =
       torch::from_blob(const_cast<float*>(batch.rewards.data()), {n, 1}, opts).to(m.device);
-  const torch::Tensor not_done =
-      1.0 -
-      torch::from_blob(const_cast<std::uint8_t*>(batch.terminals.data()), {n, 1}, torch::kUInt8)
-          .to(m.device, torch::kFloat);
+  const torch::Tensor not_done = 1.0 - m.flagColumn(batch.terminals, n);
 
   torch::Tensor target_q;
   double max_target = 0.0;
