@@ -142,8 +142,7 @@ const char* const kUsage =
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
-    "[--actor-bc-demos-only] [--run-dir D] "
-    "[--eval-every N] "
+    "[--actor-bc-demos-only] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kOverrides for an option, or null.
