@@ -134,12 +134,12 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
 mkdir -p "$scratch/named"
 (cd "$scratch/named" &&
   "$exe" --task reach --method rad --episodes 0 --final-eval 0 --config "$src/test/data/smoke_coder.yaml" \
-    --actor-bc-decay-updates 500 --actor-lr 0.0002 --precision fp32 --critic-tau 0.02 \
-    --updates-per-step 2 > log 2>&1) ||
+    --actor-bc-demos-only --actor-bc-decay-updates 500 --actor-lr 0.0002 --precision fp32 \
+    --critic-tau 0.02 --updates-per-step 2 > log 2>&1) ||
   { cat "$scratch/named/log"; fail "run without --run-dir exited non-zero"; }
-[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_s0/summary.yaml" ] ||
+[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_s0/summary.yaml" ] ||
   fail "default run directory not named as before: $(ls "$scratch/named/runs")"
-grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_s0/summary.yaml" ||
+grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_s0/summary.yaml" ||
   fail "default-named run: summary.yaml does not give actor_lr 0.0002"
 grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   fail "run with --final-eval 0: no 'no final evaluation' line in $(cat "$scratch/named/log")"
