@@ -57,6 +57,7 @@ sac:
                            # (SAC's own loss, as the paper); a probe on move (docs/RESULTS.md)
   actor_bc_decay_updates: 0 # [updates] over which that weight falls linearly to 0, 0 = it stays
   actor_bc_demos_only: false # clone only the batch's demo transitions (else any the critic prefers)
+  actor_bc_rewarded_only: false # clone only transitions of episodes that earned a reward
 
 pretrain:
   enabled: true

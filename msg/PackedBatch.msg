@@ -10,3 +10,4 @@ float32[] actions      # N x 4, each in [-1, 1]
 float32[] rewards      # N
 uint8[] terminals      # N, 1 where the step was terminal (no bootstrapping)
 uint8[] is_demo        # N, 1 where the transition is a demonstration
+uint8[] rewarded       # N, 1 where its episode has earned a reward (a transition paying > 0)

@@ -93,6 +93,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("actor_bc_weight", &c.sac.actor_bc_weight, 0.0, 1e6);
   sac.read("actor_bc_decay_updates", &c.sac.actor_bc_decay_updates, 0.0, 1e12);
   sac.read("actor_bc_demos_only", &c.sac.actor_bc_demos_only);
+  sac.read("actor_bc_rewarded_only", &c.sac.actor_bc_rewarded_only);
 
   const YamlReader pre = reader.section("pretrain");
   pre.read("enabled", &c.pretrain.enabled);

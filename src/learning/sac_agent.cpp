@@ -146,13 +146,13 @@ struct SacAgent::Impl {
         .to(device, torch::kFloat);
   }
 
-  // N x 1: 1 for the batch's demonstration transitions, 0 for the rest (all
-  // 0 when the batch does not say).
-  torch::Tensor demoMask(const Batch& b) const {
-    if (b.is_demo.empty()) {
-      return torch::zeros({b.size, 1}, torch::TensorOptions().device(device));
+  // N x 1: 1 where a batch's flag is set, 0 for the rest (all 0 when the
+  // batch carries no such flags).
+  torch::Tensor maskOf(const std::vector<std::uint8_t>& flags, int n) const {
+    if (flags.empty()) {
+      return torch::zeros({n, 1}, torch::TensorOptions().device(device));
     }
-    return flagColumn(b.is_demo, b.size);
+    return flagColumn(flags, n);
   }
 
   // Clipped double Q: the lower of the two heads' values of actions `a`
@@ -246,10 +246,14 @@ struct SacAgent::Impl {
         throw InvalidInput("batch.rewards[" + std::to_string(i) + "] is not finite");
       }
     }
-    if (!b.is_demo.empty() && b.is_demo.size() != n) {
-      throw InvalidInput("batch.is_demo: expected " + std::to_string(n) + " flags or none, got " +
-                         std::to_string(b.is_demo.size()));
-    }
+    auto checkFlags = [n](const std::vector<std::uint8_t>& flags, const char* field) {
+      if (!flags.empty() && flags.size() != n) {
+        throw InvalidInput(std::string("batch.") + field + ": expected " + std::to_string(n) +
+                           " flags or none, got " + std::to_string(flags.size()));
+      }
+    };
+    checkFlags(b.is_demo, "is_demo");
+    checkFlags(b.rewarded, "rewarded");
   }
 
   torch::Tensor cropped(const std::vector<std::uint8_t>& pixels, int n, bool random,
@@ -375,7 +379,10 @@ Metrics SacAgent::update(const Batch& batch) {
         const torch::Tensor q_mu = m.minQ(zd, mu);
         filter = (q_batch > q_mu).to(torch::kFloat);
         if (m.cfg.sac.actor_bc_demos_only) {
-          filter = filter * m.demoMask(batch);
+          filter = filter * m.maskOf(batch.is_demo, batch.size);
+        }
+        if (m.cfg.sac.actor_bc_rewarded_only) {
+          filter = filter * m.maskOf(batch.rewarded, batch.size);
         }
       }
       const torch::Tensor cloning = (filter * (out.mu - action).pow(2).sum(1, true)).mean();

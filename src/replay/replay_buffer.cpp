@@ -197,6 +197,9 @@ void ReplayBuffer::add(core::Transition t, std::uint64_t segment, Frame shared_o
   max_episode_id_ = std::max(max_episode_id_, t.episode_id);
   std::uint32_t& last = last_step_[key];
   last = std::max(last, t.step);
+  if (t.reward > 0.0F) {
+    rewarded_.insert(key);
+  }
   if (t.is_demo) {
     ++demo_episodes_[t.episode_id];
     demos_.push_back(std::move(e));
@@ -230,6 +233,7 @@ void ReplayBuffer::evict() {
     auto episode = online_episodes_.find(oldest.episode_id);
     if (--episode->second == 0) {
       last_step_.erase({false, oldest.episode_id});
+      rewarded_.erase({false, oldest.episode_id});
       online_episodes_.erase(episode);
     }
     --online_segment_live_[oldest.segment];
@@ -339,6 +343,7 @@ void ReplayBuffer::appendTo(core::Batch* batch, const Entry& e) const {
   batch->rewards.push_back(e.reward);
   batch->terminals.push_back(e.terminal ? 1 : 0);
   batch->is_demo.push_back(e.is_demo ? 1 : 0);
+  batch->rewarded.push_back(rewarded_.count({e.is_demo, e.episode_id}) > 0 ? 1 : 0);
 }
 
 core::Batch ReplayBuffer::sample(std::size_t n, double demo_fraction, std::mt19937_64* rng) const {

@@ -55,6 +55,7 @@ coder::PackedBatch toMsg(const core::Batch& b) {
   m.rewards = b.rewards;
   m.terminals = b.terminals;
   m.is_demo = b.is_demo;
+  m.rewarded = b.rewarded;
   return m;
 }
 
@@ -86,6 +87,7 @@ core::Batch fromMsg(const coder::PackedBatch& m) {
   b.rewards = m.rewards;
   b.terminals = m.terminals;
   b.is_demo = m.is_demo;
+  b.rewarded = m.rewarded;
   return b;
 }
 

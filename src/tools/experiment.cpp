@@ -6,6 +6,7 @@
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
 //                    [--actor-bc-decay-updates 12000] [--actor-bc-demos-only]
+//                    [--actor-bc-rewarded-only]
 //                    (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
@@ -126,6 +127,7 @@ struct Args {
   bool pretrain = true;
   bool augment = true;
   bool bc_demos_only = false;     // --actor-bc-demos-only
+  bool bc_rewarded_only = false;  // --actor-bc-rewarded-only
   std::string precision;          // empty: the config's
   std::vector<double> overrides;  // one per kOverrides entry; negative: the config's
   int threads = 0;                // 0: the config's
@@ -142,7 +144,7 @@ const char* const kUsage =
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
-    "[--actor-bc-demos-only] [--run-dir D] [--eval-every N] "
+    "[--actor-bc-demos-only] [--actor-bc-rewarded-only] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kOverrides for an option, or null.
@@ -178,6 +180,8 @@ Args parse(int argc, char** argv) {
           a.augment = false;
         } else if (key == "--actor-bc-demos-only") {
           a.bc_demos_only = true;
+        } else if (key == "--actor-bc-rewarded-only") {
+          a.bc_rewarded_only = true;
         } else if (key == "--precision") {
           a.precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
         } else if (const Override* o = findOverride(key)) {
@@ -219,6 +223,7 @@ Args parse(int argc, char** argv) {
       }
     }
     a.run_dir += (a.bc_demos_only ? "_abcdemos" : "");
+    a.run_dir += (a.bc_rewarded_only ? "_abcrew" : "");
     a.run_dir += "_s" + std::to_string(a.seed);
   }
   return a;
@@ -575,6 +580,9 @@ int main(int argc, char** argv) {
     if (args.bc_demos_only) {
       config.sac.actor_bc_demos_only = true;
     }
+    if (args.bc_rewarded_only) {
+      config.sac.actor_bc_rewarded_only = true;
+    }
     if (!args.precision.empty()) {
       config.precision = args.precision;
     }
@@ -706,9 +714,10 @@ int main(int argc, char** argv) {
               << "\nactor_bc_weight: " << config.sac.actor_bc_weight
               << "\nactor_bc_decay_updates: " << config.sac.actor_bc_decay_updates
               << "\nactor_bc_demos_only: " << (config.sac.actor_bc_demos_only ? "true" : "false")
-              << "\nseed: " << args.seed << "\nthreads: " << config.threads
-              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
-              << "\nupdates: " << agent.updates()
+              << "\nactor_bc_rewarded_only: "
+              << (config.sac.actor_bc_rewarded_only ? "true" : "false") << "\nseed: " << args.seed
+              << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
+              << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode

@@ -47,6 +47,7 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(c.sac.actor_bc_weight, d.sac.actor_bc_weight);
   EXPECT_DOUBLE_EQ(c.sac.actor_bc_decay_updates, d.sac.actor_bc_decay_updates);
   EXPECT_EQ(c.sac.actor_bc_demos_only, d.sac.actor_bc_demos_only);
+  EXPECT_EQ(c.sac.actor_bc_rewarded_only, d.sac.actor_bc_rewarded_only);
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {

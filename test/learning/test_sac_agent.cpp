@@ -460,12 +460,14 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
   // term the actor climbs the critic elsewhere.
   const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
   // demos: -1 leaves batch.is_demo empty, 0 / 1 flags every transition so,
-  // and the term then clones demonstrations only.
-  auto farthest = [&](double weight, double decay_updates, int demos = -1) {
+  // and the term then clones demonstrations only; rewarded likewise with
+  // batch.rewarded, the term then cloning rewarded episodes only.
+  auto farthest = [&](double weight, double decay_updates, int demos = -1, int rewarded = -1) {
     core::CoderConfig c = tinyConfig(9);
     c.sac.actor_bc_weight = weight;
     c.sac.actor_bc_decay_updates = decay_updates;
     c.sac.actor_bc_demos_only = demos >= 0;
+    c.sac.actor_bc_rewarded_only = rewarded >= 0;
     SacAgent agent(c);
     DotBandit task(32, 9);
     double share = 0.0;
@@ -476,6 +478,9 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
       }
       if (demos >= 0) {
         b.is_demo.assign(static_cast<std::size_t>(b.size), static_cast<std::uint8_t>(demos));
+      }
+      if (rewarded >= 0) {
+        b.rewarded.assign(static_cast<std::size_t>(b.size), static_cast<std::uint8_t>(rewarded));
       }
       b.rewards.assign(b.rewards.size(), 1.0F);
       const core::Metrics m = agent.update(b);
@@ -507,6 +512,10 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
   // not when it is the agent's own.
   EXPECT_LT(farthest(0.4, 0.0, 1), 0.25F);
   EXPECT_GT(farthest(0.4, 0.0, 0), 0.3F);
+  // Cloning rewarded episodes only: copied when they earned a reward, not
+  // when they did not.
+  EXPECT_LT(farthest(0.4, 0.0, -1, 1), 0.25F);
+  EXPECT_GT(farthest(0.4, 0.0, -1, 0), 0.3F);
 
   // On the bandit (random actions, paid where they point at the dot) the term
   // leaves the learning to SAC, and a batch of actions that point away from
@@ -600,6 +609,16 @@ TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("batch.is_demo: expected 4 flags or none, got 3"),
+              std::string::npos)
+        << e.what();
+  }
+  b = task.batch(4);
+  b.rewarded.assign(5, 0);
+  try {
+    agent.update(b);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("batch.rewarded: expected 4 flags or none, got 5"),
               std::string::npos)
         << e.what();
   }

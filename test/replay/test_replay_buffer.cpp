@@ -216,6 +216,44 @@ TEST_F(ReplayBufferTest, DemoFractionIsRespected) {
   EXPECT_EQ(frames.obs.size(), 64U * 6 * kSide * kSide);
 }
 
+TEST_F(ReplayBufferTest, ABatchFlagsTheTransitionsOfEpisodesThatEarnedAReward) {
+  // Online episode 1 pays nothing; online episode 2 pays at its last step,
+  // which flags its earlier steps too; demo episode 1 (another episode than
+  // online 1) pays nothing either.
+  std::vector<core::Transition> stored;
+  for (std::uint32_t s = 0; s < 4; ++s) {
+    stored.push_back(makeTransition(1, s, false));
+  }
+  for (std::uint32_t s = 0; s < 5; ++s) {
+    stored.push_back(makeTransition(2, s, false));
+  }
+  for (std::uint32_t s = 0; s < 3; ++s) {
+    stored.push_back(makeTransition(1, s, true));
+  }
+  auto check = [](const core::Batch& b) {
+    ASSERT_EQ(b.rewarded.size(), static_cast<std::size_t>(b.size));
+    int flagged = 0;
+    for (int i = 0; i < b.size; ++i) {
+      const std::uint8_t episode = b.obs[static_cast<std::size_t>(i) * b.imageBytes()];
+      const bool demo = b.is_demo[static_cast<std::size_t>(i)] != 0;
+      EXPECT_EQ(b.rewarded[static_cast<std::size_t>(i)], !demo && episode == 2 ? 1 : 0)
+          << "episode " << int(episode) << (demo ? " (demo)" : "");
+      flagged += b.rewarded[static_cast<std::size_t>(i)];
+    }
+    EXPECT_GT(flagged, 0);
+    EXPECT_LT(flagged, b.size);
+  };
+  std::mt19937_64 rng(3);
+  {
+    ReplayBuffer buffer(options());
+    buffer.insert(stored);
+    check(buffer.sample(200, 0.0, &rng));
+  }
+  // Reopened, the buffer knows again which episodes paid.
+  ReplayBuffer reloaded(options());
+  check(reloaded.sample(200, 0.0, &rng));
+}
+
 TEST_F(ReplayBufferTest, ReloadRestoresExactlyWhatWasStored) {
   std::vector<core::Transition> stored;
   {

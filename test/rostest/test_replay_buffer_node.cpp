@@ -38,6 +38,7 @@ TEST(ReplayBufferNode, InsertStatsSampleAndRejection) {
   for (std::uint32_t s = 0; s < 5; ++s) {
     insert.request.transitions.push_back(transition(1, s, s < 3));
   }
+  insert.request.transitions[2].reward = 1.0F;  // the demo earns a reward, the online steps none
   ASSERT_TRUE(ros::service::call("replay/insert", insert));
   EXPECT_TRUE(insert.response.ok) << insert.response.message;
   EXPECT_EQ(insert.response.stored, 5U);
@@ -62,6 +63,8 @@ TEST(ReplayBufferNode, InsertStatsSampleAndRejection) {
     demos += d;
   }
   EXPECT_EQ(demos, 16);
+  EXPECT_EQ(sample.response.batch.rewarded, sample.response.batch.is_demo)
+      << "the batch says which transitions come from an episode that earned a reward";
 
   coder::Insert bad;
   bad.request.transitions = {transition(2, 0, false), transition(2, 1, false)};

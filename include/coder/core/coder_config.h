@@ -78,6 +78,11 @@ struct SacConfig {
   /// rather than every transition the critic rates above the policy (the
   /// agent's own earlier actions too).
   bool actor_bc_demos_only = false;
+  /// Whether the cloning term copies only transitions of episodes that
+  /// earned a reward (batch.rewarded: the demos and the agent's successful
+  /// episodes), so that the agent's failed attempts are never cloned. With
+  /// actor_bc_demos_only both must hold.
+  bool actor_bc_rewarded_only = false;
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <random>
+#include <set>
 #include <shared_mutex>
 #include <string>
 #include <vector>
@@ -160,6 +161,8 @@ class ReplayBuffer : public core::TransitionStore {
   // Last step stored per episode with transitions in memory, to recognise a
   // re-sent request. Changed only under both locks.
   std::map<EpisodeKey, std::uint32_t> last_step_;
+  // Episodes with a transition in memory that pays a reward > 0.
+  std::set<EpisodeKey> rewarded_;
   std::uint64_t inserted_total_ = 0;
   std::uint64_t duplicates_skipped_ = 0;
   std::uint32_t max_episode_id_ = 0;
