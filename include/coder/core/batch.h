@@ -19,9 +19,9 @@ struct Batch {
   std::vector<float> rewards;           ///< N
   std::vector<std::uint8_t> terminals;  ///< N, 1 = no bootstrapping from next_obs
   std::vector<std::uint8_t> is_demo;    ///< N, 1 = demonstration (may be empty)
-  /// N, 1 = from an episode that has earned a reward: one of its transitions
-  /// in the buffer pays more than 0, the task's success with a sparse reward
-  /// (may be empty).
+  /// N, 1 = from an episode that has earned a reward: a transition of it
+  /// stored in the buffer paid more than 0, the task's success with a sparse
+  /// reward (may be empty).
   std::vector<std::uint8_t> rewarded;
 
   std::size_t imageBytes() const {

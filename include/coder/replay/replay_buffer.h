@@ -161,7 +161,8 @@ class ReplayBuffer : public core::TransitionStore {
   // Last step stored per episode with transitions in memory, to recognise a
   // re-sent request. Changed only under both locks.
   std::map<EpisodeKey, std::uint32_t> last_step_;
-  // Episodes with a transition in memory that pays a reward > 0.
+  // Episodes in memory with a stored transition that paid a reward > 0; an
+  // online one is dropped when its last transition is evicted.
   std::set<EpisodeKey> rewarded_;
   std::uint64_t inserted_total_ = 0;
   std::uint64_t duplicates_skipped_ = 0;
