@@ -588,40 +588,35 @@ TEST_F(SacAgentTest, TheCloningWeightFallsLinearlyOverItsDecayAndResumesWithTheA
 TEST_F(SacAgentTest, WrongShapesStateExpectedAndGot) {
   SacAgent agent(tinyConfig(8));
   DotBandit task(32, 19);
+  // The InvalidInput message of an update of `b`, or a note that there was
+  // none (which no expected message contains).
+  auto updateError = [&agent](const Batch& b) -> std::string {
+    try {
+      agent.update(b);
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+    return "(the update was accepted)";
+  };
   Batch b = task.batch(4);
   b.channels = 3;
-  try {
-    agent.update(b);
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("expected 6 x 32 x 32 (channels x height x width), got "
-                                         "3 x 32 x 32"),
-              std::string::npos)
-        << e.what();
-  }
+  std::string error = updateError(b);
+  EXPECT_NE(error.find("expected 6 x 32 x 32 (channels x height x width), got 3 x 32 x 32"),
+            std::string::npos)
+      << error;
   b = task.batch(4);
   b.next_obs.resize(10);
   EXPECT_THROW(agent.update(b), InvalidInput);
   b = task.batch(4);
   b.is_demo.assign(3, 1);
-  try {
-    agent.update(b);
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("batch.is_demo: expected 4 flags or none, got 3"),
-              std::string::npos)
-        << e.what();
-  }
+  error = updateError(b);
+  EXPECT_NE(error.find("batch.is_demo: expected 4 flags or none, got 3"), std::string::npos)
+      << error;
   b = task.batch(4);
   b.rewarded.assign(5, 0);
-  try {
-    agent.update(b);
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("batch.rewarded: expected 4 flags or none, got 5"),
-              std::string::npos)
-        << e.what();
-  }
+  error = updateError(b);
+  EXPECT_NE(error.find("batch.rewarded: expected 4 flags or none, got 5"), std::string::npos)
+      << error;
   try {
     agent.act(std::vector<std::uint8_t>(100), true);
     FAIL();
