@@ -118,6 +118,24 @@ const Override kOverrides[] = {
 };
 constexpr std::size_t kOverrideCount = sizeof(kOverrides) / sizeof(kOverrides[0]);
 
+// A yes/no setting of the config that one run may turn on from the command
+// line: its option, the suffix it adds to the default run directory's name
+// (after the numbers'), and the field it sets. Grows at the end, like
+// kOverrides.
+struct Switch {
+  const char* option;
+  const char* suffix;
+  bool& (*field)(coder::core::CoderConfig&);
+};
+
+const Switch kSwitches[] = {
+    {"--actor-bc-demos-only", "abcdemos",
+     [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_demos_only; }},
+    {"--actor-bc-rewarded-only", "abcrew",
+     [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_rewarded_only; }},
+};
+constexpr std::size_t kSwitchCount = sizeof(kSwitches) / sizeof(kSwitches[0]);
+
 struct Args {
   std::string task = "pickup";
   std::string method = "coder";
@@ -126,8 +144,7 @@ struct Args {
   int episodes = 80;
   bool pretrain = true;
   bool augment = true;
-  bool bc_demos_only = false;     // --actor-bc-demos-only
-  bool bc_rewarded_only = false;  // --actor-bc-rewarded-only
+  std::vector<bool> switches;     // one per kSwitches entry; true: turned on
   std::string precision;          // empty: the config's
   std::vector<double> overrides;  // one per kOverrides entry; negative: the config's
   int threads = 0;                // 0: the config's
@@ -147,6 +164,16 @@ const char* const kUsage =
     "[--actor-bc-demos-only] [--actor-bc-rewarded-only] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
+// The entry of kSwitches for an option, or null.
+const Switch* findSwitch(const std::string& option) {
+  for (const Switch& s : kSwitches) {
+    if (option == s.option) {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
 // The entry of kOverrides for an option, or null.
 const Override* findOverride(const std::string& option) {
   for (const Override& o : kOverrides) {
@@ -161,6 +188,7 @@ const Override* findOverride(const std::string& option) {
 Args parse(int argc, char** argv) {
   Args a;
   a.overrides.assign(kOverrideCount, -1.0);
+  a.switches.assign(kSwitchCount, false);
   const auto status = coder::core::readCommandLine(
       argc, argv, "coder_experiment", kUsage, [&](coder::core::CommandLine& cl) {
         const std::string& key = cl.option();
@@ -178,10 +206,8 @@ Args parse(int argc, char** argv) {
           a.pretrain = false;
         } else if (key == "--no-aug") {
           a.augment = false;
-        } else if (key == "--actor-bc-demos-only") {
-          a.bc_demos_only = true;
-        } else if (key == "--actor-bc-rewarded-only") {
-          a.bc_rewarded_only = true;
+        } else if (const Switch* sw = findSwitch(key)) {
+          a.switches[static_cast<std::size_t>(sw - kSwitches)] = true;
         } else if (key == "--precision") {
           a.precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
         } else if (const Override* o = findOverride(key)) {
@@ -222,8 +248,11 @@ Args parse(int argc, char** argv) {
         a.run_dir += value;
       }
     }
-    a.run_dir += (a.bc_demos_only ? "_abcdemos" : "");
-    a.run_dir += (a.bc_rewarded_only ? "_abcrew" : "");
+    for (std::size_t i = 0; i < kSwitchCount; ++i) {
+      if (a.switches[i]) {
+        a.run_dir += std::string("_") + kSwitches[i].suffix;
+      }
+    }
     a.run_dir += "_s" + std::to_string(a.seed);
   }
   return a;
@@ -577,11 +606,10 @@ int main(int argc, char** argv) {
     coder::core::CoderConfig config = coder::core::CoderConfig::load(args.config);
     config.seed = static_cast<int>(args.seed);
     config.augmentation.random_crop = args.augment;
-    if (args.bc_demos_only) {
-      config.sac.actor_bc_demos_only = true;
-    }
-    if (args.bc_rewarded_only) {
-      config.sac.actor_bc_rewarded_only = true;
+    for (std::size_t i = 0; i < kSwitchCount; ++i) {
+      if (args.switches[i]) {
+        kSwitches[i].field(config) = true;
+      }
     }
     if (!args.precision.empty()) {
       config.precision = args.precision;
