@@ -58,6 +58,7 @@ sac:
   actor_bc_decay_updates: 0 # [updates] over which that weight falls linearly to 0, 0 = it stays
   actor_bc_demos_only: false # clone only the batch's demo transitions (else any the critic prefers)
   actor_bc_rewarded_only: false # clone only transitions of episodes that earned a reward
+  actor_bc_unfiltered: false # clone without the Q filter (even actions the critic rates lower)
 
 pretrain:
   enabled: true

@@ -81,12 +81,12 @@ for method in coder rad bc; do
   # The CoDER run also overrides the critic's learning rate, target rate and
   # target bound, the actor's learning rate and its cloning term (with a
   # decay far longer than the run, so every row clones, demos of rewarded
-  # episodes only).
+  # episodes only, without the Q filter).
   overrides=()
   [ "$method" != coder ] ||
     overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
       --actor-bc-weight 0.4 --actor-bc-decay-updates 100000 --actor-bc-demos-only
-      --actor-bc-rewarded-only)
+      --actor-bc-rewarded-only --actor-bc-unfiltered)
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
@@ -130,7 +130,9 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_demos_only: true$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_demos_only: false$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_bc_rewarded_only: true$" "$scratch/coder/summary.yaml" &&
-  grep -q "^actor_bc_rewarded_only: false$" "$scratch/rad/summary.yaml" ||
+  grep -q "^actor_bc_rewarded_only: false$" "$scratch/rad/summary.yaml" &&
+  grep -q "^actor_bc_unfiltered: true$" "$scratch/coder/summary.yaml" &&
+  grep -q "^actor_bc_unfiltered: false$" "$scratch/rad/summary.yaml" ||
   fail "summary.yaml does not give the critic and actor settings in effect"
 # Without --run-dir a run is named after its task, method, demos, precision
 # and overrides, the overrides in a fixed order whatever the command line's
@@ -138,12 +140,12 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
 mkdir -p "$scratch/named"
 (cd "$scratch/named" &&
   "$exe" --task reach --method rad --episodes 0 --final-eval 0 --config "$src/test/data/smoke_coder.yaml" \
-    --actor-bc-rewarded-only --actor-bc-demos-only --actor-bc-decay-updates 500 \
+    --actor-bc-unfiltered --actor-bc-rewarded-only --actor-bc-demos-only --actor-bc-decay-updates 500 \
     --actor-lr 0.0002 --precision fp32 --critic-tau 0.02 --updates-per-step 2 > log 2>&1) ||
   { cat "$scratch/named/log"; fail "run without --run-dir exited non-zero"; }
-[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_s0/summary.yaml" ] ||
+[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ] ||
   fail "default run directory not named as before: $(ls "$scratch/named/runs")"
-grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_s0/summary.yaml" ||
+grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ||
   fail "default-named run: summary.yaml does not give actor_lr 0.0002"
 grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   fail "run with --final-eval 0: no 'no final evaluation' line in $(cat "$scratch/named/log")"

@@ -94,6 +94,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("actor_bc_decay_updates", &c.sac.actor_bc_decay_updates, 0.0, 1e12);
   sac.read("actor_bc_demos_only", &c.sac.actor_bc_demos_only);
   sac.read("actor_bc_rewarded_only", &c.sac.actor_bc_rewarded_only);
+  sac.read("actor_bc_unfiltered", &c.sac.actor_bc_unfiltered);
 
   const YamlReader pre = reader.section("pretrain");
   pre.read("enabled", &c.pretrain.enabled);

@@ -369,15 +369,20 @@ Metrics SacAgent::update(const Batch& batch) {
     const double bc_weight = m.cloningWeight();
     if (bc_weight > 0.0) {
       // Q-filtered cloning: only the batch actions the critic rates above the
-      // policy's own deterministic action pull the actor's mean toward them.
+      // policy's own deterministic action pull the actor's mean toward them
+      // (every batch action, with sac.actor_bc_unfiltered).
       torch::Tensor filter;
       {
         torch::NoGradGuard no_grad;
-        // The critic's own values of the batch actions, from its loss above.
-        const torch::Tensor q_batch = torch::min(current_q1, current_q2).detach();
-        const torch::Tensor mu = out.mu.detach();
-        const torch::Tensor q_mu = m.minQ(zd, mu);
-        filter = (q_batch > q_mu).to(torch::kFloat);
+        if (m.cfg.sac.actor_bc_unfiltered) {
+          filter = torch::ones({batch.size, 1}, torch::TensorOptions().device(m.device));
+        } else {
+          // The critic's own values of the batch actions, from its loss above.
+          const torch::Tensor q_batch = torch::min(current_q1, current_q2).detach();
+          const torch::Tensor mu = out.mu.detach();
+          const torch::Tensor q_mu = m.minQ(zd, mu);
+          filter = (q_batch > q_mu).to(torch::kFloat);
+        }
         if (m.cfg.sac.actor_bc_demos_only) {
           filter = filter * m.maskOf(batch.is_demo, batch.size);
         }

@@ -6,7 +6,7 @@
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
 //                    [--actor-bc-decay-updates 12000] [--actor-bc-demos-only]
-//                    [--actor-bc-rewarded-only]
+//                    [--actor-bc-rewarded-only] [--actor-bc-unfiltered]
 //                    (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
@@ -133,6 +133,8 @@ const Switch kSwitches[] = {
      [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_demos_only; }},
     {"--actor-bc-rewarded-only", "abcrew",
      [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_rewarded_only; }},
+    {"--actor-bc-unfiltered", "abcunf",
+     [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_unfiltered; }},
 };
 constexpr std::size_t kSwitchCount = sizeof(kSwitches) / sizeof(kSwitches[0]);
 
@@ -161,7 +163,8 @@ const char* const kUsage =
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
-    "[--actor-bc-demos-only] [--actor-bc-rewarded-only] [--run-dir D] [--eval-every N] "
+    "[--actor-bc-demos-only] [--actor-bc-rewarded-only] "
+    "[--actor-bc-unfiltered] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kSwitches for an option, or null.
@@ -743,9 +746,11 @@ int main(int argc, char** argv) {
               << "\nactor_bc_decay_updates: " << config.sac.actor_bc_decay_updates
               << "\nactor_bc_demos_only: " << (config.sac.actor_bc_demos_only ? "true" : "false")
               << "\nactor_bc_rewarded_only: "
-              << (config.sac.actor_bc_rewarded_only ? "true" : "false") << "\nseed: " << args.seed
-              << "\nthreads: " << config.threads << "\ntraining_episodes: " << state.episode
-              << "\nenv_steps: " << state.env_steps << "\nupdates: " << agent.updates()
+              << (config.sac.actor_bc_rewarded_only ? "true" : "false")
+              << "\nactor_bc_unfiltered: " << (config.sac.actor_bc_unfiltered ? "true" : "false")
+              << "\nseed: " << args.seed << "\nthreads: " << config.threads
+              << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
+              << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()
               << "\nfinal_episodes: " << observer.finalEpisodes()
               << "\nfirst_success_episode: " << state.first_success_episode

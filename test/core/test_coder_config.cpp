@@ -48,6 +48,7 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(c.sac.actor_bc_decay_updates, d.sac.actor_bc_decay_updates);
   EXPECT_EQ(c.sac.actor_bc_demos_only, d.sac.actor_bc_demos_only);
   EXPECT_EQ(c.sac.actor_bc_rewarded_only, d.sac.actor_bc_rewarded_only);
+  EXPECT_EQ(c.sac.actor_bc_unfiltered, d.sac.actor_bc_unfiltered);
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {

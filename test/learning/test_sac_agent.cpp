@@ -549,6 +549,53 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
   EXPECT_LT(core::metric(agent.update(away), "actor_bc_share"), 0.1);
 }
 
+TEST_F(SacAgentTest, WithoutItsFilterTheCloningTermCopiesActionsTheCriticRatesLower) {
+  // Half of each batch takes the taught action and is paid 1, the other half
+  // the opposite action and is paid 0. The filtered term copies at most the
+  // paid half (by the end none: its critic rates the policy's own action
+  // higher) and the actor ends near the taught action; without the filter
+  // the term copies both halves, whose mean is the zero action, and pulls
+  // the actor away from the taught one.
+  const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
+  auto run = [&](bool unfiltered, double* share) {
+    core::CoderConfig c = tinyConfig(9);
+    c.sac.actor_bc_weight = 0.4;
+    c.sac.actor_bc_unfiltered = unfiltered;
+    SacAgent agent(c);
+    DotBandit task(32, 9);
+    for (int i = 0; i < 300; ++i) {
+      Batch b = task.batch(32);
+      for (int k = 0; k < b.size; ++k) {
+        const float sign = k % 2 == 0 ? 1.0F : -1.0F;
+        for (int d = 0; d < 4; ++d) {
+          b.actions[4 * k + d] = sign * taught[d];
+        }
+        b.rewards[k] = k % 2 == 0 ? 1.0F : 0.0F;
+      }
+      const core::Metrics m = agent.update(b);
+      if (i % 2 == 0) {  // actor steps
+        *share = core::metric(m, "actor_bc_share");
+      }
+    }
+    float worst = 0.0F;
+    for (int i = 0; i < 10; ++i) {
+      const auto a = agent.act(task.frame(i % 2 == 0), true);
+      for (int d = 0; d < 4; ++d) {
+        worst = std::max(worst, std::abs(a[d] - taught[d]));
+      }
+    }
+    return worst;
+  };
+  double filtered_share = 0.0;
+  double unfiltered_share = 0.0;
+  const float filtered = run(false, &filtered_share);
+  const float unfiltered = run(true, &unfiltered_share);
+  EXPECT_LT(filtered, 0.35F);  // 0.30 measured
+  EXPECT_LE(filtered_share, 0.5) << "the unpaid half is never cloned";
+  EXPECT_DOUBLE_EQ(unfiltered_share, 1.0);
+  EXPECT_GT(unfiltered, filtered + 0.1F);  // 0.50 measured
+}
+
 TEST_F(SacAgentTest, TheCloningWeightFallsLinearlyOverItsDecayAndResumesWithTheAgent) {
   core::CoderConfig c = tinyConfig(3);
   c.sac.actor_bc_weight = 0.4;

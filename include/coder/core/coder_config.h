@@ -83,6 +83,10 @@ struct SacConfig {
   /// episodes), so that the agent's failed attempts are never cloned. With
   /// actor_bc_demos_only both must hold.
   bool actor_bc_rewarded_only = false;
+  /// Whether the cloning term drops its Q filter and pulls the actor toward
+  /// every batch action it may copy (a behaviour-regularising term, as in
+  /// TD3+BC), however the critic rates them against the policy's own.
+  bool actor_bc_unfiltered = false;
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;
