@@ -246,14 +246,14 @@ struct SacAgent::Impl {
         throw InvalidInput("batch.rewards[" + std::to_string(i) + "] is not finite");
       }
     }
-    auto checkFlags = [n](const std::vector<std::uint8_t>& flags, const char* field) {
+    auto check_flags = [n](const std::vector<std::uint8_t>& flags, const char* field) {
       if (!flags.empty() && flags.size() != n) {
         throw InvalidInput(std::string("batch.") + field + ": expected " + std::to_string(n) +
                            " flags or none, got " + std::to_string(flags.size()));
       }
     };
-    checkFlags(b.is_demo, "is_demo");
-    checkFlags(b.rewarded, "rewarded");
+    check_flags(b.is_demo, "is_demo");
+    check_flags(b.rewarded, "rewarded");
   }
 
   torch::Tensor cropped(const std::vector<std::uint8_t>& pixels, int n, bool random,

@@ -56,8 +56,8 @@ std::vector<TraceStep> readTrace(const std::string& path) {
       column[name] = i++;
     }
   }
-  const char* const kNeeded[] = {"step",           "action_x", "action_y", "action_z",
-                                 "action_gripper", "block_x",  "block_y",  "block_z"};
+  static const char* const kNeeded[] = {"step",           "action_x", "action_y", "action_z",
+                                        "action_gripper", "block_x",  "block_y",  "block_z"};
   for (const char* name : kNeeded) {
     if (column.count(name) == 0) {
       throw coder::Error(path + ": no '" + name +
