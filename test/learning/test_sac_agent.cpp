@@ -34,6 +34,19 @@ class SacAgentTest : public ::testing::Test {
   std::string tempPath(const std::string& name) { return ::testing::TempDir() + "/coder_" + name; }
 };
 
+// The farthest any coordinate of the deterministic action lands from
+// `taught`, over 10 frames of the task (dot to the right and left in turn).
+float farthestFrom(const SacAgent::ActionArray& taught, SacAgent& agent, DotBandit& task) {
+  float worst = 0.0F;
+  for (int i = 0; i < 10; ++i) {
+    const auto a = agent.act(task.frame(i % 2 == 0), true);
+    for (int d = 0; d < 4; ++d) {
+      worst = std::max(worst, std::abs(a[d] - taught[d]));
+    }
+  }
+  return worst;
+}
+
 // The learning tests run in both precisions: bf16 convolutions must learn too.
 class SacAgentPrecisionTest : public SacAgentTest,
                               public ::testing::WithParamInterface<std::string> {
@@ -491,14 +504,7 @@ TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) 
     if (weight == 0.0 || decay_updates > 0.0) {
       EXPECT_TRUE(std::isnan(share)) << "no cloning (or none left), no share";
     }
-    float worst = 0.0F;
-    for (int i = 0; i < 10; ++i) {
-      const auto a = agent.act(task.frame(i % 2 == 0), true);
-      for (int d = 0; d < 4; ++d) {
-        worst = std::max(worst, std::abs(a[d] - taught[d]));
-      }
-    }
-    return worst;
+    return farthestFrom(taught, agent, task);
   };
   const float cloned = farthest(0.4, 0.0);
   const float own = farthest(0.0, 0.0);
@@ -577,14 +583,7 @@ TEST_F(SacAgentTest, WithoutItsFilterTheCloningTermCopiesActionsTheCriticRatesLo
         *share = core::metric(m, "actor_bc_share");
       }
     }
-    float worst = 0.0F;
-    for (int i = 0; i < 10; ++i) {
-      const auto a = agent.act(task.frame(i % 2 == 0), true);
-      for (int d = 0; d < 4; ++d) {
-        worst = std::max(worst, std::abs(a[d] - taught[d]));
-      }
-    }
-    return worst;
+    return farthestFrom(taught, agent, task);
   };
   double filtered_share = 0.0;
   double unfiltered_share = 0.0;
