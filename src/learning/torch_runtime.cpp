@@ -24,7 +24,9 @@ int TorchRuntime::threads() { return at::get_num_threads(); }
 
 bool TorchRuntime::nativeBf16() {
 #if defined(__x86_64__)
-  return __builtin_cpu_supports("avx512bf16") != 0 || __builtin_cpu_supports("amx-bf16") != 0;
+  // Every CPU with AMX-BF16 (Intel Sapphire Rapids and later) also has AVX512-BF16, so one
+  // check covers both; clang 14 does not know the "amx-bf16" feature string at all.
+  return __builtin_cpu_supports("avx512bf16") != 0;
 #else
   return false;
 #endif

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+#include <string>
+
 #include "coder/core/error.h"
 #include "coder/learning/torch_runtime.h"
 
@@ -21,6 +25,33 @@ TEST(TorchRuntime, DescribesTheLibTorchBuild) {
   EXPECT_NE(d.find("LibTorch 1."), std::string::npos) << d;
   EXPECT_NE(d.find(TorchRuntime::nativeBf16() ? "bf16 native" : "bf16 emulated"), std::string::npos)
       << d;
+}
+
+// The kernel's view of the CPU: the "flags" line of /proc/cpuinfo holds avx512_bf16 where
+// the CPU computes bfloat16 natively (AMX-BF16 CPUs have it too).
+TEST(TorchRuntime, NativeBf16AgreesWithTheKernelsCpuFlags) {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  if (!cpuinfo) {
+    GTEST_SKIP() << "no /proc/cpuinfo here";
+  }
+  std::string line;
+  bool have_flags = false;
+  bool avx512_bf16 = false;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("flags", 0) != 0) {
+      continue;
+    }
+    have_flags = true;
+    std::istringstream words(line.substr(line.find(':') + 1));
+    for (std::string flag; words >> flag;) {
+      avx512_bf16 = avx512_bf16 || flag == "avx512_bf16";
+    }
+    break;
+  }
+  if (!have_flags) {
+    GTEST_SKIP() << "/proc/cpuinfo lists no CPU flags here";
+  }
+  EXPECT_EQ(TorchRuntime::nativeBf16(), avx512_bf16);
 }
 
 TEST(TorchRuntime, WarnsOnlyForBf16WhereItIsEmulated) {
