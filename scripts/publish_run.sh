@@ -16,7 +16,7 @@ if [ ! -f "$run/summary.yaml" ]; then
 fi
 dest=$root/docs/results/runs/$name
 mkdir -p "$dest"
-for f in command.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml warnings.log \
+for f in command.txt machine.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml warnings.log \
   best_policy.txt best_episodes.csv; do
   if [ -f "$run/$f" ]; then
     cp "$run/$f" "$dest/"

@@ -96,6 +96,12 @@ for method in coder rad bc; do
   grep -q "^final_episodes: 2$" "$dir/summary.yaml" || fail "$method: no final evaluation of 2"
   grep -q "^threads: [0-9]" "$dir/summary.yaml" || fail "$method: no thread count in summary.yaml"
   grep -q "^sim_revision: [1-9]" "$dir/summary.yaml" || fail "$method: no sim_revision in summary.yaml"
+  grep -q '^cpu: ".\+"$' "$dir/summary.yaml" || fail "$method: no cpu model in summary.yaml"
+  grep -qE '^bf16_native: (true|false)$' "$dir/summary.yaml" || fail "$method: no bf16_native"
+  grep -qE '^libtorch: "[0-9]+\.[0-9]+\.[0-9]+"$' "$dir/summary.yaml" ||
+    fail "$method: no LibTorch version in summary.yaml"
+  grep -qE '^cpu: .+; bf16: (native|emulated); LibTorch [0-9.]+$' "$dir/machine.txt" ||
+    fail "$method: machine.txt does not name the machine"
   grep -q "final evaluation" "$dir.log" || fail "$method: no final evaluation line"
   echo "ok: $method run"
 done
@@ -196,6 +202,9 @@ if grep -qE '^\[ *[0-9]+ s\] (pretrain|demo) ' "$dir.resumed.log"; then
   fail "resume: repeated demonstrations or pre-training"
 fi
 grep -q "^training_episodes: 6$" "$dir/summary.yaml" || fail "resume: did not reach 6 episodes"
+[ "$(wc -l < "$dir/machine.txt")" -eq "$(wc -l < "$dir/command.txt")" ] ||
+  fail "resume: machine.txt does not hold one line per start, as command.txt does"
+[ "$(wc -l < "$dir/machine.txt")" -ge 2 ] || fail "resume: machine.txt lost the first start"
 if [ "$at_kill" -lt 3 ]; then
   grep -q "^resuming: dropped the log rows written after the checkpoint (episodes.csv [1-9]" \
     "$dir.resumed.log" || fail "resume from episode $at_kill: no rows dropped: $(cat "$dir.resumed.log")"

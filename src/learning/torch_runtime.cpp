@@ -5,6 +5,8 @@
 #include <torch/version.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "coder/core/error.h"
 #include "coder/core/memory_tuning.h"
@@ -32,6 +34,46 @@ bool TorchRuntime::nativeBf16() {
 #endif
 }
 
+std::string TorchRuntime::cpuModel() {
+  std::ifstream file("/proc/cpuinfo");
+  if (!file) {
+    return "unknown";
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return cpuModelFrom(text.str());
+}
+
+std::string TorchRuntime::cpuModelFrom(const std::string& cpuinfo) {
+  std::istringstream lines(cpuinfo);
+  constexpr const char* kBlank = " \t";
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) {
+      continue;
+    }
+    std::string key = line.substr(0, colon);
+    key.erase(key.find_last_not_of(kBlank) + 1);
+    if (key != "model name") {
+      continue;
+    }
+    std::string value = line.substr(colon + 1);
+    const std::size_t first = value.find_first_not_of(kBlank);
+    if (first == std::string::npos) {
+      return "unknown";
+    }
+    value.erase(0, first);
+    value.erase(value.find_last_not_of(" \t\r") + 1);
+    return value;
+  }
+  return "unknown";
+}
+
+std::string TorchRuntime::version() {
+  return std::to_string(TORCH_VERSION_MAJOR) + "." + std::to_string(TORCH_VERSION_MINOR) + "." +
+         std::to_string(TORCH_VERSION_PATCH);
+}
+
 std::string TorchRuntime::resolvePrecision(const std::string& precision,
                                            const std::string& device) {
   if (precision != "auto") {
@@ -50,9 +92,8 @@ std::string TorchRuntime::precisionWarning(const std::string& precision) {
 
 std::string TorchRuntime::describe() {
   const char* wait_policy = std::getenv("OMP_WAIT_POLICY");
-  return "LibTorch " + std::to_string(TORCH_VERSION_MAJOR) + "." +
-         std::to_string(TORCH_VERSION_MINOR) + "." + std::to_string(TORCH_VERSION_PATCH) +
-         (at::hasCUDA() ? " with CUDA" : " (CPU only)") + ", OpenMP wait policy " +
+  return "LibTorch " + version() + (at::hasCUDA() ? " with CUDA" : " (CPU only)") +
+         ", OpenMP wait policy " +
          (wait_policy != nullptr
               ? wait_policy
               : "default (spins; set OMP_WAIT_POLICY=PASSIVE when other processes share the "

@@ -13,7 +13,8 @@
 //                    [--config config/coder.yaml] [--checkpoint-every 5] [--threads 2]
 //
 // The run directory holds episodes.csv, evals.csv, train.csv, pretrain.csv,
-// the replay log, checkpoint.pt + loop_state.txt (+ log_rows.txt: how many rows
+// command.txt and machine.txt (a line per start: its command; its CPU, bf16 and
+// LibTorch), the replay log, checkpoint.pt + loop_state.txt (+ log_rows.txt: how many rows
 // each CSV had at that checkpoint), and summary.yaml at the end. Running the
 // same command again resumes an interrupted run; the CSVs lose the rows logged
 // after the checkpoint, whose episodes the run plays again. A finished CoDER or
@@ -545,6 +546,18 @@ int evaluateBestPolicy(const Args& args, const coder::core::CoderConfig& config,
   return successes;
 }
 
+// `text` as a double-quoted YAML scalar (a CPU model name may hold ": " or "#").
+std::string yamlQuoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      quoted += '\\';
+    }
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 // A run trains on one simulator scene revision from start to end: a new run
 // records this build's revision in sim_revision.txt, and a resumed run that
 // will train on must name the same one there. A run directory without the
@@ -706,6 +719,14 @@ int main(int argc, char** argv) {
       }
       cmd << "\n";
     }
+    {
+      // Which machine each start ran on, one line a start (the same lines as command.txt):
+      // runs are seeded, but their numerics follow the CPU (native or emulated bf16).
+      std::ofstream machine(args.run_dir + "/machine.txt", std::ios::app);
+      machine << "cpu: " << coder::learning::TorchRuntime::cpuModel()
+              << "; bf16: " << (coder::learning::TorchRuntime::nativeBf16() ? "native" : "emulated")
+              << "; LibTorch " << coder::learning::TorchRuntime::version() << "\n";
+    }
     std::printf(
         "run %s: task %s, method %s, demos %d, pretrain %d, augmentation %d, seed %llu, "
         "%s, %d threads\n",
@@ -749,6 +770,10 @@ int main(int argc, char** argv) {
               << (config.sac.actor_bc_rewarded_only ? "true" : "false")
               << "\nactor_bc_unfiltered: " << (config.sac.actor_bc_unfiltered ? "true" : "false")
               << "\nseed: " << args.seed << "\nthreads: " << config.threads
+              << "\ncpu: " << yamlQuoted(coder::learning::TorchRuntime::cpuModel())
+              << "\nbf16_native: "
+              << (coder::learning::TorchRuntime::nativeBf16() ? "true" : "false")
+              << "\nlibtorch: " << yamlQuoted(coder::learning::TorchRuntime::version())
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
               << "\nupdates: " << agent.updates()
               << "\nfinal_successes: " << observer.finalSuccesses()

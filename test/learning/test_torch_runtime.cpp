@@ -54,6 +54,27 @@ TEST(TorchRuntime, NativeBf16AgreesWithTheKernelsCpuFlags) {
   EXPECT_EQ(TorchRuntime::nativeBf16(), avx512_bf16);
 }
 
+TEST(TorchRuntime, ReadsTheCpuModelFromCpuinfoText) {
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("processor\t: 0\nvendor_id\t: AuthenticAMD\n"
+                                       "model name\t: AMD EPYC 9R14 96-Core Processor  \n"
+                                       "flags\t\t: fpu avx512_bf16\n\nprocessor\t: 1\n"
+                                       "model name\t: second core\n"),
+            "AMD EPYC 9R14 96-Core Processor");
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("model name: Intel(R) Xeon(R) CPU @ 2.90GHz\r\n"),
+            "Intel(R) Xeon(R) CPU @ 2.90GHz");
+  // aarch64 kernels write no model name line; an empty one says nothing either.
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("processor\t: 0\nFeatures\t: fp asimd\n"), "unknown");
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("model name\t:   \n"), "unknown");
+  EXPECT_EQ(TorchRuntime::cpuModelFrom(""), "unknown");
+  EXPECT_FALSE(TorchRuntime::cpuModel().empty());
+}
+
+TEST(TorchRuntime, NamesItsVersion) {
+  const std::string v = TorchRuntime::version();
+  EXPECT_EQ(v.rfind("1.", 0), 0U) << v;
+  EXPECT_NE(TorchRuntime::describe().find("LibTorch " + v), std::string::npos);
+}
+
 TEST(TorchRuntime, WarnsOnlyForBf16WhereItIsEmulated) {
   EXPECT_EQ(TorchRuntime::precisionWarning("fp32"), "");
   EXPECT_EQ(TorchRuntime::precisionWarning("auto"), "");  // auto never picks emulated bf16

@@ -30,6 +30,17 @@ struct TorchRuntime {
   /// otherwise (fp32, auto, or bf16 where it is native).
   static std::string precisionWarning(const std::string& precision);
 
+  /// The CPU's model name as the kernel reports it (the first "model name"
+  /// line of /proc/cpuinfo), or "unknown" where there is none.
+  static std::string cpuModel();
+
+  /// The model name in `cpuinfo`, text in /proc/cpuinfo's format: the value
+  /// of its first "model name" line, trimmed; "unknown" without one.
+  static std::string cpuModelFrom(const std::string& cpuinfo);
+
+  /// LibTorch's version, e.g. "1.13.1".
+  static std::string version();
+
   /// One line: LibTorch version, whether it was built with CUDA, the OpenMP
   /// wait policy and whether bf16 is native on this CPU.
   static std::string describe();
