@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -71,7 +72,7 @@ TEST(TorchRuntime, ReadsTheCpuModelFromCpuinfoText) {
 
 TEST(TorchRuntime, NamesItsVersion) {
   const std::string v = TorchRuntime::version();
-  EXPECT_EQ(v.rfind("1.", 0), 0U) << v;
+  EXPECT_TRUE(std::regex_match(v, std::regex("[0-9]+\\.[0-9]+\\.[0-9]+"))) << v;
   EXPECT_NE(TorchRuntime::describe().find("LibTorch " + v), std::string::npos);
 }
 
