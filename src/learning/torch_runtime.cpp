@@ -44,29 +44,58 @@ std::string TorchRuntime::cpuModel() {
   return cpuModelFrom(text.str());
 }
 
-std::string TorchRuntime::cpuModelFrom(const std::string& cpuinfo) {
+namespace {
+
+// The trimmed value of `key` in the first processor block of /proc/cpuinfo
+// text (the block ends at the first blank line); empty where it is absent.
+std::string firstCpuField(const std::string& cpuinfo, const std::string& key) {
   std::istringstream lines(cpuinfo);
-  constexpr const char* kBlank = " \t";
+  constexpr const char* kBlank = " \t\r";
   for (std::string line; std::getline(lines, line);) {
+    if (line.find_first_not_of(kBlank) == std::string::npos) {
+      return "";  // the first block has ended
+    }
     const std::size_t colon = line.find(':');
     if (colon == std::string::npos) {
       continue;
     }
-    std::string key = line.substr(0, colon);
-    key.erase(key.find_last_not_of(kBlank) + 1);
-    if (key != "model name") {
+    std::string name = line.substr(0, colon);
+    name.erase(name.find_last_not_of(kBlank) + 1);
+    if (name != key) {
       continue;
     }
     std::string value = line.substr(colon + 1);
     const std::size_t first = value.find_first_not_of(kBlank);
     if (first == std::string::npos) {
-      return "unknown";
+      return "";
     }
     value.erase(0, first);
-    value.erase(value.find_last_not_of(" \t\r") + 1);
+    value.erase(value.find_last_not_of(kBlank) + 1);
     return value;
   }
-  return "unknown";
+  return "";
+}
+
+}  // namespace
+
+std::string TorchRuntime::cpuModelFrom(const std::string& cpuinfo) {
+  std::string model = firstCpuField(cpuinfo, "model name");
+  if (model.empty()) {
+    model = "unknown";
+  }
+  // Virtual machines often report a bare "AMD EPYC" for several CPU
+  // generations; family, model and stepping tell them apart.
+  const std::string family = firstCpuField(cpuinfo, "cpu family");
+  const std::string number = firstCpuField(cpuinfo, "model");
+  if (family.empty() || number.empty()) {
+    return model;
+  }
+  model += " (family " + family + ", model " + number;
+  const std::string stepping = firstCpuField(cpuinfo, "stepping");
+  if (!stepping.empty()) {
+    model += ", stepping " + stepping;
+  }
+  return model + ")";
 }
 
 std::string TorchRuntime::version() {

@@ -66,6 +66,16 @@ TEST(TorchRuntime, ReadsTheCpuModelFromCpuinfoText) {
   // aarch64 kernels write no model name line; an empty one says nothing either.
   EXPECT_EQ(TorchRuntime::cpuModelFrom("processor\t: 0\nFeatures\t: fp asimd\n"), "unknown");
   EXPECT_EQ(TorchRuntime::cpuModelFrom("model name\t:   \n"), "unknown");
+  // x86 kernels add family, model and stepping, which tell apart CPUs that
+  // virtual machines all name "AMD EPYC"; only the first block counts.
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("processor\t: 0\ncpu family\t: 26\nmodel\t\t: 2\n"
+                                       "model name\t: AMD EPYC\nstepping\t: 1\n\n"
+                                       "processor\t: 1\ncpu family\t: 25\nmodel\t\t: 17\n"),
+            "AMD EPYC (family 26, model 2, stepping 1)");
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("cpu family\t: 6\nmodel\t\t: 143\n"),
+            "unknown (family 6, model 143)");
+  EXPECT_EQ(TorchRuntime::cpuModelFrom("model name\t: Xeon\n\ncpu family\t: 6\nmodel\t: 143\n"),
+            "Xeon");
   EXPECT_EQ(TorchRuntime::cpuModelFrom(""), "unknown");
   EXPECT_FALSE(TorchRuntime::cpuModel().empty());
 }

@@ -30,12 +30,14 @@ struct TorchRuntime {
   /// otherwise (fp32, auto, or bf16 where it is native).
   static std::string precisionWarning(const std::string& precision);
 
-  /// The CPU's model name as the kernel reports it (the first "model name"
-  /// line of /proc/cpuinfo), or "unknown" where there is none.
+  /// The CPU as the kernel reports it in /proc/cpuinfo (see cpuModelFrom),
+  /// or "unknown" where the file cannot be read.
   static std::string cpuModel();
 
-  /// The model name in `cpuinfo`, text in /proc/cpuinfo's format: the value
-  /// of its first "model name" line, trimmed; "unknown" without one.
+  /// The CPU in `cpuinfo`, text in /proc/cpuinfo's format, from its first
+  /// processor block: the "model name" value, trimmed ("unknown" without
+  /// one), followed by "(family F, model M, stepping S)" where x86 kernels
+  /// give them, e.g. "AMD EPYC (family 26, model 2, stepping 1)".
   static std::string cpuModelFrom(const std::string& cpuinfo);
 
   /// LibTorch's version, e.g. "1.13.1".
