@@ -719,12 +719,14 @@ int main(int argc, char** argv) {
       }
       cmd << "\n";
     }
+    // Which machine this start runs on, read once: machine.txt gets a line a start (the
+    // same lines as command.txt) and summary.yaml the start that finishes the run. Runs are
+    // seeded, but their numerics follow the CPU (native or emulated bf16).
+    const std::string cpu_model = coder::learning::TorchRuntime::cpuModel();
+    const bool bf16_native = coder::learning::TorchRuntime::nativeBf16();
     {
-      // Which machine each start ran on, one line a start (the same lines as command.txt):
-      // runs are seeded, but their numerics follow the CPU (native or emulated bf16).
       std::ofstream machine(args.run_dir + "/machine.txt", std::ios::app);
-      machine << "cpu: " << coder::learning::TorchRuntime::cpuModel()
-              << "; bf16: " << (coder::learning::TorchRuntime::nativeBf16() ? "native" : "emulated")
+      machine << "cpu: " << cpu_model << "; bf16: " << (bf16_native ? "native" : "emulated")
               << "; LibTorch " << coder::learning::TorchRuntime::version() << "\n";
     }
     std::printf(
@@ -770,9 +772,8 @@ int main(int argc, char** argv) {
               << (config.sac.actor_bc_rewarded_only ? "true" : "false")
               << "\nactor_bc_unfiltered: " << (config.sac.actor_bc_unfiltered ? "true" : "false")
               << "\nseed: " << args.seed << "\nthreads: " << config.threads
-              << "\ncpu: " << yamlQuoted(coder::learning::TorchRuntime::cpuModel())
-              << "\nbf16_native: "
-              << (coder::learning::TorchRuntime::nativeBf16() ? "true" : "false")
+              << "\ncpu: " << yamlQuoted(cpu_model)
+              << "\nbf16_native: " << (bf16_native ? "true" : "false")
               << "\nlibtorch: " << yamlQuoted(coder::learning::TorchRuntime::version())
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
               << "\nupdates: " << agent.updates()
