@@ -64,10 +64,12 @@ refused "option --demos: '2x' is not a whole number" --demos 2x
 refused "option --episodes: -5 is outside [0, 1000000]" --episodes -5
 refused "option --seed needs a value" --task reach --seed
 refused "option --threads: 0 is outside [1, 256]" --threads 0
+refused "option --grasp-hold-steps: 30 is outside [0, 20]" --grasp-hold-steps 30
 refused "unknown option --bogus" --bogus
 "$exe" --help | grep -q "^usage: coder_experiment --task T" || fail "--help: no usage"
 # A bad task or method is named, and leaves no run directory behind.
-for bad in "--task stack:unknown task 'stack'" "--method dqn:method 'dqn' is not one of"; do
+for bad in "--task stack:unknown task 'stack'" "--method dqn:method 'dqn' is not one of" \
+  "--task reach --grasp-hold-steps 0:the reach task has no scripted grasp"; do
   status=0
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$("$exe" ${bad%%:*} --run-dir "$scratch/bad_run" 2>&1) || status=$?
@@ -155,6 +157,16 @@ grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_c
   fail "default-named run: summary.yaml does not give actor_lr 0.0002"
 grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   fail "run with --final-eval 0: no 'no final evaluation' line in $(cat "$scratch/named/log")"
+# The demos' grasp hold names the run too, and summary.yaml gives it for the
+# tasks with a scripted grasp only.
+(cd "$scratch/named" &&
+  "$exe" --task pickup --method rad --episodes 0 --final-eval 0 --config "$src/test/data/smoke_coder.yaml" \
+    --grasp-hold-steps 0 > log.pickup 2>&1) ||
+  { cat "$scratch/named/log.pickup"; fail "pickup run with --grasp-hold-steps exited non-zero"; }
+grep -q "^grasp_hold_steps: 0$" "$scratch/named/runs/pickup_rad_d0_nopre_ghs0_s0/summary.yaml" ||
+  fail "--grasp-hold-steps 0: no run pickup_rad_d0_nopre_ghs0_s0 saying so: $(ls "$scratch/named/runs")"
+! grep -q "^grasp_hold_steps:" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ||
+  fail "reach: summary.yaml gives a grasp hold"
 echo "ok: default run directory name"
 # The summary gives the demo share only where SAC samples demos.
 for m in coder:0.5 rad:0 bc:0; do

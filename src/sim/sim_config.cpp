@@ -63,6 +63,7 @@ TaskConfig TaskConfig::load(const std::string& path) {
   readArray(r, "object_y", &c.object_y, -2.0, 2.0);
   readArray(r, "goal_x", &c.goal_x, -2.0, 2.0);
   readArray(r, "goal_y", &c.goal_y, -2.0, 2.0);
+  r.read("grasp_hold_steps", &c.grasp_hold_steps, 0, 20);
   r.finish();
   requireOrdered(r, "object_x", c.object_x[0], c.object_x[1]);
   requireOrdered(r, "object_y", c.object_y[0], c.object_y[1]);

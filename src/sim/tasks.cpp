@@ -73,9 +73,13 @@ std::string blockXml() {
   return out.str();
 }
 
-// Pick-and-lift shared by pickup and move: approach above, descend, close, lift.
+// Pick-and-lift shared by pickup and move: approach above, descend, close,
+// hold still for `hold_steps` steps with the gripper closed, lift. The fingers
+// close on the block within the step that closes them.
 class GraspScript {
  public:
+  explicit GraspScript(int hold_steps) : hold_steps_(hold_steps) {}
+
   void reset() {
     phase_ = 0;
     closed_steps_ = 0;
@@ -104,7 +108,7 @@ class GraspScript {
         }
         return toward(arm, grasp, kOpen);
       case 2:
-        if (++closed_steps_ >= 4) {
+        if (++closed_steps_ > hold_steps_) {
           phase_ = 3;
         }
         return toward(arm, grasp, kClosed);
@@ -114,6 +118,7 @@ class GraspScript {
   }
 
  private:
+  int hold_steps_;
   int phase_ = 0;
   int closed_steps_ = 0;
 };
@@ -169,7 +174,7 @@ class PickupTask : public Task {
 
  private:
   int block_ = -1;
-  GraspScript script_;
+  GraspScript script_{config().grasp_hold_steps};
 };
 
 class MoveTask : public Task {
@@ -214,7 +219,7 @@ class MoveTask : public Task {
  private:
   int block_ = -1;
   int goal_ = -1;
-  GraspScript script_;
+  GraspScript script_{config().grasp_hold_steps};
 };
 
 // A soft plush object approximated by four hinged segments (20 cm long).

@@ -143,14 +143,19 @@ XarmSim::XarmSim(const SimConfig& sim, const std::string& task, const TaskConfig
   reset(0);
 }
 
-std::unique_ptr<XarmSim> XarmSim::fromPackage(const std::string& package_root,
-                                              const std::string& task, bool render) {
+TaskConfig XarmSim::taskConfigFromPackage(const std::string& package_root,
+                                          const std::string& task) {
   if (std::find(Task::names().begin(), Task::names().end(), task) == Task::names().end()) {
     Task::make(task, TaskConfig());  // throws the error listing the valid names
   }
-  return std::make_unique<XarmSim>(
-      SimConfig::load(package_root + "/config/sim.yaml"), task,
-      TaskConfig::load(package_root + "/config/tasks/" + task + ".yaml"), package_root, render);
+  return TaskConfig::load(package_root + "/config/tasks/" + task + ".yaml");
+}
+
+std::unique_ptr<XarmSim> XarmSim::fromPackage(const std::string& package_root,
+                                              const std::string& task, bool render) {
+  const TaskConfig task_config = taskConfigFromPackage(package_root, task);
+  return std::make_unique<XarmSim>(SimConfig::load(package_root + "/config/sim.yaml"), task,
+                                   task_config, package_root, render);
 }
 
 void XarmSim::settleHome() {

@@ -7,6 +7,8 @@
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
 //                    [--actor-bc-decay-updates 12000] [--actor-bc-demos-only]
 //                    [--actor-bc-rewarded-only] [--actor-bc-unfiltered]
+//                    [--grasp-hold-steps 0] (pickup and move: how long the scripted
+//                    expert of the demos holds the closed gripper still before lifting)
 //                    (each such override also names the default run dir)
 //                    [--run-dir runs/pickup_coder_s0]
 //                    [--eval-every 10] [--eval-episodes 10] [--final-eval 30]
@@ -46,6 +48,7 @@
 #include <functional>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -151,6 +154,7 @@ struct Args {
   std::string precision;          // empty: the config's
   std::vector<double> overrides;  // one per kOverrides entry; negative: the config's
   int threads = 0;                // 0: the config's
+  int grasp_hold_steps = -1;      // negative: config/tasks/<task>.yaml's (pickup and move)
   std::string run_dir;
   int eval_every = 10;
   int eval_episodes = 10;
@@ -165,7 +169,7 @@ const char* const kUsage =
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
     "[--actor-bc-demos-only] [--actor-bc-rewarded-only] "
-    "[--actor-bc-unfiltered] [--run-dir D] [--eval-every N] "
+    "[--actor-bc-unfiltered] [--grasp-hold-steps N] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kSwitches for an option, or null.
@@ -216,6 +220,8 @@ Args parse(int argc, char** argv) {
           a.precision = cl.checkedValue(coder::core::CoderConfig::precisionError);
         } else if (const Override* o = findOverride(key)) {
           a.overrides[static_cast<std::size_t>(o - kOverrides)] = cl.realIn(o->min, o->max);
+        } else if (key == "--grasp-hold-steps") {
+          a.grasp_hold_steps = static_cast<int>(cl.integerIn(0, 20));
         } else if (key == "--threads") {
           a.threads = static_cast<int>(cl.integerIn(1, coder::core::CoderConfig::kMaxThreads));
         } else if (key == "--run-dir") {
@@ -256,6 +262,9 @@ Args parse(int argc, char** argv) {
       if (a.switches[i]) {
         a.run_dir += std::string("_") + kSwitches[i].suffix;
       }
+    }
+    if (a.grasp_hold_steps >= 0) {
+      a.run_dir += "_ghs" + std::to_string(a.grasp_hold_steps);
     }
     a.run_dir += "_s" + std::to_string(a.seed);
   }
@@ -663,7 +672,19 @@ int main(int argc, char** argv) {
     options.seed = args.seed;
     options.validate();
 
-    coder::sim::SimEnv env(coder::sim::XarmSim::fromPackage(CODER_SOURCE_DIR, args.task));
+    coder::sim::TaskConfig task_config =
+        coder::sim::XarmSim::taskConfigFromPackage(CODER_SOURCE_DIR, args.task);
+    const bool grasps = args.task == "pickup" || args.task == "move";
+    if (args.grasp_hold_steps >= 0) {
+      if (!grasps) {
+        throw coder::InvalidInput("--grasp-hold-steps: the " + args.task +
+                                  " task has no scripted grasp (pickup and move have one)");
+      }
+      task_config.grasp_hold_steps = args.grasp_hold_steps;
+    }
+    coder::sim::SimEnv env(std::make_unique<coder::sim::XarmSim>(
+        coder::sim::SimConfig::load(std::string(CODER_SOURCE_DIR) + "/config/sim.yaml"), args.task,
+        task_config, CODER_SOURCE_DIR));
     makeDirectories(args.run_dir);  // only once the task and options are known to be good
     coder::learning::SacAgent agent(config);
     LoopState state;
@@ -771,6 +792,8 @@ int main(int argc, char** argv) {
               << "\nactor_bc_rewarded_only: "
               << (config.sac.actor_bc_rewarded_only ? "true" : "false")
               << "\nactor_bc_unfiltered: " << (config.sac.actor_bc_unfiltered ? "true" : "false")
+              << (grasps ? "\ngrasp_hold_steps: " + std::to_string(task_config.grasp_hold_steps)
+                         : std::string())
               << "\nseed: " << args.seed << "\nthreads: " << config.threads
               << "\ncpu: " << yamlQuoted(cpu_model)
               << "\nbf16_native: " << (bf16_native ? "true" : "false")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <string>
@@ -97,6 +98,61 @@ TEST(XarmSim, SuccessPaysEveryStepAndEndsTheEpisodeOnlyWhenConfigured) {
       EXPECT_EQ(sim.stepsTaken(), 50);
       EXPECT_GT(successes, 30) << "the expert stays at the block";
     }
+  }
+}
+
+// The scripted grasp of pickup and move holds still with the block gripped
+// for grasp_hold_steps steps after the closing step, then lifts; the block is
+// held firmly enough to lift at once, so the expert succeeds for every hold.
+TEST(XarmSim, TheExpertHoldsTheGraspForTheConfiguredStepsThenLifts) {
+  const SimConfig config = SimConfig::load(kRoot + "/config/sim.yaml");
+  for (const std::string task : {"pickup", "move"}) {
+    for (int hold : {0, 1, 3}) {
+      TaskConfig task_config = XarmSim::taskConfigFromPackage(kRoot, task);
+      task_config.grasp_hold_steps = hold;
+      XarmSim sim(config, task, task_config, kRoot, false);
+      const int episodes = 30;
+      int successes = 0;
+      for (int e = 0; e < episodes; ++e) {
+        sim.reset(2000 + e);
+        int closed_at = -1;
+        int lifted_at = -1;
+        SimStep step;
+        bool success = false;
+        while (!step.done) {
+          const core::Action a = sim.expertAction();
+          const int t = sim.stepsTaken();
+          if (closed_at < 0 && a.gripper < 0.0F) {
+            closed_at = t;
+          }
+          if (closed_at >= 0 && lifted_at < 0 && a.dz > 0.5F) {
+            lifted_at = t;
+          }
+          step = sim.step(a);
+          success = success || step.success;
+        }
+        successes += success ? 1 : 0;
+        ASSERT_GE(closed_at, 0) << task << " hold " << hold << " seed " << 2000 + e;
+        EXPECT_EQ(lifted_at, closed_at + hold + 1)
+            << task << " hold " << hold << " seed " << 2000 + e;
+      }
+      std::printf("task %s, grasp hold %d: expert %d/%d\n", task.c_str(), hold, successes,
+                  episodes);
+      EXPECT_GE(successes, 29) << task << " hold " << hold;
+    }
+  }
+}
+
+TEST(XarmSim, TaskConfigFromPackageNamesTheValidTasksAndBadHolds) {
+  EXPECT_THROW(XarmSim::taskConfigFromPackage(kRoot, "stack"), InvalidInput);
+  EXPECT_EQ(XarmSim::taskConfigFromPackage(kRoot, "pickup").grasp_hold_steps, 3);
+  const std::string path = ::testing::TempDir() + "bad_grasp_hold.yaml";
+  std::ofstream(path) << "episode_length: 50\ngrasp_hold_steps: -1\n";
+  try {
+    TaskConfig::load(path);
+    ADD_FAILURE() << "a negative hold was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("grasp_hold_steps"), std::string::npos) << e.what();
   }
 }
 

@@ -38,6 +38,9 @@ struct TaskConfig {
   std::array<double, 2> object_y{{-0.10, 0.10}};
   std::array<double, 2> goal_x{{0.30, 0.50}};  ///< [m] goal range (move only)
   std::array<double, 2> goal_y{{-0.12, 0.12}};
+  /// Pickup and move only: steps the scripted expert stays at the block with
+  /// the gripper closed after the step that closes it, before it lifts.
+  int grasp_hold_steps = 3;
 
   /// @throws ConfigError naming the file and key.
   static TaskConfig load(const std::string& path);

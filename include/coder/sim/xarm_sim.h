@@ -66,6 +66,12 @@ class XarmSim {
   static std::unique_ptr<XarmSim> fromPackage(const std::string& package_root,
                                               const std::string& task, bool render = true);
 
+  /// config/tasks/<task>.yaml under `package_root`, to change before
+  /// constructing a simulator with it.
+  /// @throws InvalidInput listing the valid names for an unknown task;
+  ///         ConfigError for a bad file.
+  static TaskConfig taskConfigFromPackage(const std::string& package_root, const std::string& task);
+
   /// New episode: the arm at home with the gripper open, the objects placed
   /// from `seed`.
   void reset(std::uint64_t seed);
