@@ -156,6 +156,7 @@ class PickupTask : public Task {
  public:
   using Task::Task;
   std::string name() const override { return "pickup"; }
+  bool hasScriptedGrasp() const override { return true; }
   std::string sceneXml() const override { return blockXml(); }
   void bind(const mjModel* m) override { block_ = requireBody(m, "block"); }
   void reset(mjModel* m, mjData* d, std::mt19937_64* rng) override {
@@ -181,6 +182,7 @@ class MoveTask : public Task {
  public:
   using Task::Task;
   std::string name() const override { return "move"; }
+  bool hasScriptedGrasp() const override { return true; }
   std::string sceneXml() const override {
     return blockXml() +
            "    <body name=\"goal\" pos=\"0.4 0.1 0.0025\">\n"

@@ -153,7 +153,12 @@ TaskConfig XarmSim::taskConfigFromPackage(const std::string& package_root,
 
 std::unique_ptr<XarmSim> XarmSim::fromPackage(const std::string& package_root,
                                               const std::string& task, bool render) {
-  const TaskConfig task_config = taskConfigFromPackage(package_root, task);
+  return fromPackage(package_root, task, taskConfigFromPackage(package_root, task), render);
+}
+
+std::unique_ptr<XarmSim> XarmSim::fromPackage(const std::string& package_root,
+                                              const std::string& task,
+                                              const TaskConfig& task_config, bool render) {
   return std::make_unique<XarmSim>(SimConfig::load(package_root + "/config/sim.yaml"), task,
                                    task_config, package_root, render);
 }

@@ -48,7 +48,6 @@
 #include <functional>
 #include <iterator>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -674,17 +673,16 @@ int main(int argc, char** argv) {
 
     coder::sim::TaskConfig task_config =
         coder::sim::XarmSim::taskConfigFromPackage(CODER_SOURCE_DIR, args.task);
-    const bool grasps = args.task == "pickup" || args.task == "move";
     if (args.grasp_hold_steps >= 0) {
-      if (!grasps) {
-        throw coder::InvalidInput("--grasp-hold-steps: the " + args.task +
-                                  " task has no scripted grasp (pickup and move have one)");
-      }
       task_config.grasp_hold_steps = args.grasp_hold_steps;
     }
-    coder::sim::SimEnv env(std::make_unique<coder::sim::XarmSim>(
-        coder::sim::SimConfig::load(std::string(CODER_SOURCE_DIR) + "/config/sim.yaml"), args.task,
-        task_config, CODER_SOURCE_DIR));
+    coder::sim::SimEnv env(
+        coder::sim::XarmSim::fromPackage(CODER_SOURCE_DIR, args.task, task_config));
+    const bool grasps = env.sim().task().hasScriptedGrasp();
+    if (args.grasp_hold_steps >= 0 && !grasps) {
+      throw coder::InvalidInput("--grasp-hold-steps: the " + args.task +
+                                " task has no scripted grasp (pickup and move have one)");
+    }
     makeDirectories(args.run_dir);  // only once the task and options are known to be good
     coder::learning::SacAgent agent(config);
     LoopState state;

@@ -111,6 +111,7 @@ TEST(XarmSim, TheExpertHoldsTheGraspForTheConfiguredStepsThenLifts) {
       TaskConfig task_config = XarmSim::taskConfigFromPackage(kRoot, task);
       task_config.grasp_hold_steps = hold;
       XarmSim sim(config, task, task_config, kRoot, false);
+      EXPECT_TRUE(sim.task().hasScriptedGrasp()) << task;
       const int episodes = 30;
       int successes = 0;
       for (int e = 0; e < episodes; ++e) {

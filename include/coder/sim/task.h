@@ -49,6 +49,9 @@ class Task {
   virtual core::Action expert(const mjModel* m, const mjData* d, const ArmReadout& arm) = 0;
   /// Goal position for display, when the task has one.
   virtual std::array<double, 3> goal(const mjModel* m, const mjData* d) const = 0;
+  /// Whether the expert grasps with the shared pick-and-lift script, the one
+  /// config().grasp_hold_steps shapes.
+  virtual bool hasScriptedGrasp() const { return false; }
 
   const TaskConfig& config() const { return config_; }
 

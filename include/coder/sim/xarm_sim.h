@@ -65,6 +65,10 @@ class XarmSim {
   /// Loads config/sim.yaml and config/tasks/<task>.yaml under `package_root`.
   static std::unique_ptr<XarmSim> fromPackage(const std::string& package_root,
                                               const std::string& task, bool render = true);
+  /// Same, with `task_config` in place of config/tasks/<task>.yaml.
+  static std::unique_ptr<XarmSim> fromPackage(const std::string& package_root,
+                                              const std::string& task,
+                                              const TaskConfig& task_config, bool render = true);
 
   /// config/tasks/<task>.yaml under `package_root`, to change before
   /// constructing a simulator with it.
