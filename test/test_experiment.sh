@@ -6,7 +6,8 @@
 # replay cut back to the checkpoint, exactly as if it had not stopped, as
 # does one stopped by SIGTERM; a finished run
 # extends to more episodes, and one started on another simulator revision is
-# not trained on; one killed before its first checkpoint starts over, its
+# not trained on, nor one given other settings than it started with; one
+# killed before its first checkpoint starts over, its
 # replay cut, and replay files no run left are refused, not cut; the
 # periodic evaluations choose a best policy that the final scenes then
 # test; bad --precision / --updates-per-step values and
@@ -78,17 +79,19 @@ for bad in "--task stack:unknown task 'stack'" "--method dqn:method 'dqn' is not
   [ ! -e "$scratch/bad_run" ] || fail "${bad%%:*} left a run directory behind"
 done
 
+# The CoDER run also overrides the critic's learning rate, target rate and
+# target bound, the actor's learning rate and its cloning term (with a decay
+# far longer than the run, so every row clones, demos of rewarded episodes
+# only, without the Q filter); the runs that resume copies of it give the
+# same options (coder_run).
+coder_overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
+  --actor-bc-weight 0.4 --actor-bc-decay-updates 100000 --actor-bc-demos-only
+  --actor-bc-rewarded-only --actor-bc-unfiltered)
+coder_run=(--method coder --demo-fraction 0.5 "${coder_overrides[@]}")
 for method in coder rad bc; do
   dir=$scratch/$method
-  # The CoDER run also overrides the critic's learning rate, target rate and
-  # target bound, the actor's learning rate and its cloning term (with a
-  # decay far longer than the run, so every row clones, demos of rewarded
-  # episodes only, without the Q filter).
   overrides=()
-  [ "$method" != coder ] ||
-    overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
-      --actor-bc-weight 0.4 --actor-bc-decay-updates 100000 --actor-bc-demos-only
-      --actor-bc-rewarded-only --actor-bc-unfiltered)
+  [ "$method" != coder ] || overrides=("${coder_overrides[@]}")
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
     { cat "$dir.log"; fail "$method run exited non-zero"; }
@@ -288,7 +291,7 @@ echo "ok: a run killed after a checkpoint resumes exactly as if it had not stopp
 # given no more, or a BC run, stays as it is.
 dir=$scratch/extend
 cp -r "$scratch/coder" "$dir"
-"$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" > "$dir.log" 2>&1 ||
+"$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" > "$dir.log" 2>&1 ||
   { cat "$dir.log"; fail "extended run exited non-zero"; }
 grep -qF "extending $dir: it finished after 2 training episodes; training on to 3" "$dir.log" ||
   fail "extend: no 'extending' line: $(cat "$dir.log")"
@@ -345,7 +348,7 @@ grep -q "^best_policy_episode: -1$" "$scratch/bc/summary.yaml" &&
 dir=$scratch/best_mismatch
 cp -r "$scratch/coder" "$dir"
 printf 'episode 1\nupdates 999999\nsuccesses 1\nepisodes 1\n' > "$dir/best_policy.txt"
-"$exe" "${common[@]}" --method coder --episodes 3 --eval-every 0 --run-dir "$dir" > "$dir.log" 2>&1 ||
+"$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --eval-every 0 --run-dir "$dir" > "$dir.log" 2>&1 ||
   { cat "$dir.log"; fail "best mismatch: run exited non-zero"; }
 grep -qF "best_checkpoint.pt holds the policy of update" "$dir.log" &&
   grep -qF "but best_policy.txt names update 999999" "$dir.log" &&
@@ -357,7 +360,7 @@ dir=$scratch/best_earlier
 cp -r "$scratch/coder" "$dir"
 updates=$(sed -n 's/^updates //p' "$scratch/coder/best_policy.txt")
 printf 'episode 1\nupdates %s\nsuccesses 1\nepisodes 1\n' "$updates" > "$dir/best_policy.txt"
-"$exe" "${common[@]}" --method coder --episodes 3 --eval-every 0 --run-dir "$dir" > "$dir.log" 2>&1 ||
+"$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --eval-every 0 --run-dir "$dir" > "$dir.log" 2>&1 ||
   { cat "$dir.log"; fail "earlier best: run exited non-zero"; }
 best_final=$(sed -n 's/^best_policy_final_successes: //p' "$dir/summary.yaml")
 [ "$(grep -c '^eval,' "$dir/best_episodes.csv")" = 2 ] &&
@@ -369,7 +372,7 @@ dir=$scratch/best_bad
 cp -r "$scratch/coder" "$dir"
 echo "episode one" > "$dir/best_policy.txt"
 status=0
-out=$("$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" 2>&1) || status=$?
+out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1) || status=$?
 [ "$status" -eq 1 ] && grep -qF "$dir/best_policy.txt: line 1 is not '<key> <whole number>'" <<<"$out" ||
   fail "malformed best_policy.txt: status $status: $out"
 echo "ok: the best policy is chosen by the periodic evaluations and tested on the final scenes"
@@ -392,7 +395,7 @@ for case in missing:"started before simulator revisions were recorded" \
     malformed) echo three > "$dir/sim_revision.txt" ;;
   esac
   cp "$dir/episodes.csv" "$dir.episodes.before"
-  if out=$("$exe" "${common[@]}" --method coder --episodes 3 --run-dir "$dir" 2>&1); then
+  if out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1); then
     fail "revision ${case%%:*}: trained on: $out"
   fi
   grep -qF "${case#*:}" <<<"$out" || fail "revision ${case%%:*}: no clear error: $out"
@@ -400,6 +403,43 @@ for case in missing:"started before simulator revisions were recorded" \
   out=$("$exe" "${common[@]}" --method coder --episodes 2 --run-dir "$dir" 2>&1) ||
     fail "revision ${case%%:*}: a finished run's look-up failed: $out"
 done
+# A run records what it learns with (run_settings.yaml, the same lines as
+# summary.yaml's); a resume that would train on with other settings, or
+# against a record holding a key this build does not set, is refused,
+# naming each difference, its logs untouched; a run without the record
+# resumes with a note.
+settings=$scratch/coder/run_settings.yaml
+grep -q "^seed: 0$" "$settings" && grep -q "^method: coder$" "$settings" ||
+  fail "settings: run_settings.yaml: $(cat "$settings")"
+while IFS= read -r line; do
+  grep -qxF "$line" "$scratch/coder/summary.yaml" || fail "settings: summary.yaml lacks '$line'"
+done < "$settings"
+for case in seed:"--seed 5":"seed 0 at its start, 5 now" \
+  demos:"--demos 3":"demos 2 at its start, 3 now" \
+  extra::"bogus 1 at its start, not set now"; do
+  IFS=: read -r name options expected <<<"$case"
+  dir=$scratch/settings_$name
+  cp -r "$scratch/coder" "$dir"
+  [ "$name" = extra ] && echo "bogus: 1" >> "$dir/run_settings.yaml"
+  cp "$dir/episodes.csv" "$dir.episodes.before"
+  status=0
+  # shellcheck disable=SC2086  # the options are split on purpose
+  out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 $options --run-dir "$dir" 2>&1) ||
+    status=$?
+  [ "$status" -eq 1 ] && grep -qF "resuming $dir: this command learns with other settings" <<<"$out" &&
+    grep -qF "$expected" <<<"$out" || fail "settings $name: status $status: $out"
+  cmp -s "$dir/episodes.csv" "$dir.episodes.before" || fail "settings $name: episodes.csv changed"
+  [ "$(wc -l < "$dir/command.txt")" = "$(wc -l < "$scratch/coder/command.txt")" ] ||
+    fail "settings $name: command.txt gained a line"
+done
+dir=$scratch/settings_unrecorded
+cp -r "$scratch/coder" "$dir"
+rm "$dir/run_settings.yaml"
+out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1) ||
+  fail "settings: a run without run_settings.yaml did not resume: $out"
+grep -qF "resuming $dir: it has no run_settings.yaml" <<<"$out" &&
+  grep -q "^training_episodes: 3$" "$dir/summary.yaml" || fail "settings unrecorded: $out"
+echo "ok: a resume that would learn with other settings than the run's start is refused"
 # A new run in a directory whose replay a run killed before its first
 # checkpoint left (sim_revision.txt, no loop_state.txt) starts over, the
 # replay cut; replay files there without the record are someone else's and

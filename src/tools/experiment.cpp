@@ -22,7 +22,9 @@
 // after the checkpoint, whose episodes the run plays again. A finished CoDER or
 // RAD run given more --episodes than it trained goes on training from its last
 // checkpoint to the new count and evaluates its final policy again (evals.csv
-// then holds both final evaluations; summary.yaml is the later one's).
+// then holds both final evaluations; summary.yaml is the later one's). A
+// resume or extension learns with the settings run_settings.yaml recorded at
+// the start, or is refused.
 // SIGINT or SIGTERM stops a run at the end of its current training episode,
 // with a checkpoint there (a second signal ends it at once): resumed, it
 // goes on exactly as if it had not stopped.
@@ -50,6 +52,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "coder/core/atomic_file.h"
@@ -599,6 +602,91 @@ void checkSceneRevision(const std::string& run_dir) {
   }
 }
 
+// What a run learns with, as `key: value` lines: the options and config
+// values summary.yaml reports, less the ones a later start may change
+// (--episodes, --threads, the evaluation and checkpoint schedules).
+std::string runSettingsText(const Args& args, const coder::core::CoderConfig& config,
+                            const coder::core::LoopOptions& options,
+                            const coder::sim::TaskConfig& task_config, bool grasps) {
+  const auto yes = [](bool b) { return std::string(b ? "true" : "false"); };
+  std::ostringstream out;
+  out << "task: " << args.task << "\nmethod: " << args.method << "\ndemos: " << args.demos
+      << "\npretrain: " << yes(options.pretrain) << "\naugmentation: " << yes(args.augment)
+      << "\nprecision: " << config.precision
+      << "\nupdates_per_step: " << config.sac.updates_per_step
+      << "\ndemo_fraction: " << config.replay.demo_fraction
+      << "\ncritic_lr: " << config.sac.critic_lr << "\ncritic_tau: " << config.sac.critic_tau
+      << "\nactor_lr: " << config.sac.actor_lr
+      << "\ncritic_target_max: " << config.sac.critic_target_max
+      << "\nactor_bc_weight: " << config.sac.actor_bc_weight
+      << "\nactor_bc_decay_updates: " << config.sac.actor_bc_decay_updates
+      << "\nactor_bc_demos_only: " << yes(config.sac.actor_bc_demos_only)
+      << "\nactor_bc_rewarded_only: " << yes(config.sac.actor_bc_rewarded_only)
+      << "\nactor_bc_unfiltered: " << yes(config.sac.actor_bc_unfiltered)
+      << (grasps ? "\ngrasp_hold_steps: " + std::to_string(task_config.grasp_hold_steps)
+                 : std::string())
+      << "\nseed: " << args.seed << "\n";
+  return out.str();
+}
+
+std::string runSettingsPath(const std::string& run_dir) { return run_dir + "/run_settings.yaml"; }
+
+// The `key: value` lines of settings text, in order.
+std::vector<std::pair<std::string, std::string>> settingLines(const std::string& text) {
+  std::vector<std::pair<std::string, std::string>> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t colon = line.find(": ");
+    if (colon == std::string::npos) {
+      lines.emplace_back(line, "");
+    } else {
+      lines.emplace_back(line.substr(0, colon), line.substr(colon + 2));
+    }
+  }
+  return lines;
+}
+
+// A resumed run that will train on must learn with what it started with:
+// run_settings.yaml, written when it started, against this command's
+// settings. A run started before the record was kept is resumed unchecked.
+void checkRunSettings(const std::string& run_dir, const std::string& settings) {
+  const std::string path = runSettingsPath(run_dir);
+  if (!std::ifstream(path).good()) {
+    std::printf(
+        "resuming %s: it has no run_settings.yaml (started before runs recorded "
+        "them), so its options are not checked against this command's\n",
+        run_dir.c_str());
+    return;
+  }
+  const auto theirs = settingLines(coder::core::AtomicFile::read(path));
+  const auto ours = settingLines(settings);
+  std::string differences;
+  for (const auto& [key, value] : ours) {
+    const auto it = std::find_if(theirs.begin(), theirs.end(),
+                                 [&](const auto& line) { return line.first == key; });
+    const std::string started = it == theirs.end() ? "(not recorded)" : it->second;
+    if (started != value) {
+      differences += "; " + key + " " + started + " at its start, " + value + " now";
+    }
+  }
+  for (const auto& [key, value] : theirs) {
+    const bool known =
+        std::any_of(ours.begin(), ours.end(), [&](const auto& line) { return line.first == key; });
+    if (!known) {
+      differences += "; " + key + " " + value + " at its start, not set now";
+    }
+  }
+  if (!differences.empty()) {
+    throw coder::InvalidInput("resuming " + run_dir +
+                              ": this command learns with other settings "
+                              "than the run started with (" +
+                              path + ")" + differences +
+                              "; give the options it started with (command.txt, first line), "
+                              "or a new --run-dir (nothing was changed)");
+  }
+}
+
 // A fresh run cuts every episode from its replay, the transitions a run
 // killed before its first checkpoint stored. Such a run recorded its
 // simulator revision before storing any; replay files in a run directory
@@ -696,8 +784,10 @@ int main(int argc, char** argv) {
     }
     const bool extending =
         resuming && state.finished && args.method != "bc" && args.episodes > state.episode;
+    const std::string settings = runSettingsText(args, config, options, task_config, grasps);
     if (resuming && (!state.finished || extending)) {
       checkSceneRevision(args.run_dir);  // before the replay is opened, and maybe cut
+      checkRunSettings(args.run_dir, settings);
     }
     if (!resuming) {
       refuseForeignReplay(args.run_dir);
@@ -730,6 +820,7 @@ int main(int argc, char** argv) {
       dropRowsAfterCheckpoint(args.run_dir, state_text);
     } else {
       recordSceneRevision(args.run_dir);
+      coder::core::AtomicFile::write(runSettingsPath(args.run_dir), settings);
     }
     {
       std::ofstream cmd(args.run_dir + "/command.txt", std::ios::app);
@@ -774,26 +865,8 @@ int main(int argc, char** argv) {
       const coder::core::BestPolicy& best = observer.best();
       const int best_final = observer.bestFinalSuccesses();
       std::ofstream summary(args.run_dir + "/summary.yaml");
-      summary << "task: " << args.task << "\nsim_revision: " << coder::sim::kSceneRevision
-              << "\nmethod: " << args.method << "\ndemos: " << args.demos
-              << "\npretrain: " << (options.pretrain ? "true" : "false")
-              << "\naugmentation: " << (args.augment ? "true" : "false")
-              << "\nprecision: " << config.precision
-              << "\nupdates_per_step: " << config.sac.updates_per_step
-              << "\ndemo_fraction: " << config.replay.demo_fraction
-              << "\ncritic_lr: " << config.sac.critic_lr
-              << "\ncritic_tau: " << config.sac.critic_tau << "\nactor_lr: " << config.sac.actor_lr
-              << "\ncritic_target_max: " << config.sac.critic_target_max
-              << "\nactor_bc_weight: " << config.sac.actor_bc_weight
-              << "\nactor_bc_decay_updates: " << config.sac.actor_bc_decay_updates
-              << "\nactor_bc_demos_only: " << (config.sac.actor_bc_demos_only ? "true" : "false")
-              << "\nactor_bc_rewarded_only: "
-              << (config.sac.actor_bc_rewarded_only ? "true" : "false")
-              << "\nactor_bc_unfiltered: " << (config.sac.actor_bc_unfiltered ? "true" : "false")
-              << (grasps ? "\ngrasp_hold_steps: " + std::to_string(task_config.grasp_hold_steps)
-                         : std::string())
-              << "\nseed: " << args.seed << "\nthreads: " << config.threads
-              << "\ncpu: " << yamlQuoted(cpu_model)
+      summary << settings << "sim_revision: " << coder::sim::kSceneRevision
+              << "\nthreads: " << config.threads << "\ncpu: " << yamlQuoted(cpu_model)
               << "\nbf16_native: " << (bf16_native ? "true" : "false")
               << "\nlibtorch: " << yamlQuoted(coder::learning::TorchRuntime::version())
               << "\ntraining_episodes: " << state.episode << "\nenv_steps: " << state.env_steps
