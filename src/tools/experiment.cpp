@@ -661,19 +661,18 @@ void checkRunSettings(const std::string& run_dir, const std::string& settings) {
   }
   const auto theirs = settingLines(coder::core::AtomicFile::read(path));
   const auto ours = settingLines(settings);
+  const std::map<std::string, std::string> started(theirs.begin(), theirs.end());
+  const std::map<std::string, std::string> now(ours.begin(), ours.end());
   std::string differences;
   for (const auto& [key, value] : ours) {
-    const auto it = std::find_if(theirs.begin(), theirs.end(),
-                                 [&](const auto& line) { return line.first == key; });
-    const std::string started = it == theirs.end() ? "(not recorded)" : it->second;
-    if (started != value) {
-      differences += "; " + key + " " + started + " at its start, " + value + " now";
+    const auto it = started.find(key);
+    const std::string then = it == started.end() ? "(not recorded)" : it->second;
+    if (then != value) {
+      differences += "; " + key + " " + then + " at its start, " + value + " now";
     }
   }
   for (const auto& [key, value] : theirs) {
-    const bool known =
-        std::any_of(ours.begin(), ours.end(), [&](const auto& line) { return line.first == key; });
-    if (!known) {
+    if (now.count(key) == 0) {
       differences += "; " + key + " " + value + " at its start, not set now";
     }
   }
