@@ -70,7 +70,7 @@ refused "unknown option --bogus" --bogus
 "$exe" --help | grep -q "^usage: coder_experiment --task T" || fail "--help: no usage"
 # A bad task or method is named, and leaves no run directory behind.
 for bad in "--task stack:unknown task 'stack'" "--method dqn:method 'dqn' is not one of" \
-  "--task reach --grasp-hold-steps 0:the reach task has no scripted grasp"; do
+  "--task reach --grasp-hold-steps 0:the reach task has no scripted grasp (pickup and move have one)"; do
   status=0
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$("$exe" ${bad%%:*} --run-dir "$scratch/bad_run" 2>&1) || status=$?

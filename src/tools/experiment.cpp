@@ -68,6 +68,7 @@
 #include "coder/learning/torch_runtime.h"
 #include "coder/replay/replay_buffer.h"
 #include "coder/sim/sim_env.h"
+#include "coder/sim/task.h"
 #include "coder/sim/xarm_sim.h"
 
 namespace {
@@ -629,6 +630,22 @@ std::string runSettingsText(const Args& args, const coder::core::CoderConfig& co
   return out.str();
 }
 
+// The tasks whose scripted expert grasps an object and holds it
+// (--grasp-hold-steps), as "pickup and move".
+std::string tasksWithScriptedGrasp() {
+  std::vector<std::string> names;
+  for (const auto& name : coder::sim::Task::names()) {
+    if (coder::sim::Task::make(name, coder::sim::TaskConfig{})->hasScriptedGrasp()) {
+      names.push_back(name);
+    }
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return list;
+}
+
 std::string runSettingsPath(const std::string& run_dir) { return run_dir + "/run_settings.yaml"; }
 
 // The `key: value` lines of settings text, in order.
@@ -768,7 +785,8 @@ int main(int argc, char** argv) {
     const bool grasps = env.sim().task().hasScriptedGrasp();
     if (args.grasp_hold_steps >= 0 && !grasps) {
       throw coder::InvalidInput("--grasp-hold-steps: the " + args.task +
-                                " task has no scripted grasp (pickup and move have one)");
+                                " task has no scripted grasp (" + tasksWithScriptedGrasp() +
+                                " have one)");
     }
     makeDirectories(args.run_dir);  // only once the task and options are known to be good
     coder::learning::SacAgent agent(config);
