@@ -15,7 +15,8 @@
 # checkpoint and traces it step by step, and coder_trace_contacts replays a
 # trace with the block's contacts; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
-# up and plots move traces; scripts/trace_final_eval.sh replays a run's final
+# up and plots move traces; scripts/run_figures.py prints a run's figures;
+# scripts/trace_final_eval.sh replays a run's final
 # evaluation and checks it against the run's log; coder_bench_replay leaves a
 # directory that is not its own alone; the benchmarks name bad input instead
 # of aborting;
@@ -687,6 +688,48 @@ done
 [ ! -e "$scratch/v3.png" ] || fail "sim_view ran an episode despite a bad option"
 "$view" --help | grep -q "^usage: coder_sim_view" || fail "sim_view --help: no usage"
 echo "ok: sim_view replays a checkpoint and refuses bad options; critic_check.py checks returns"
+
+# scripts/run_figures.py on a hand-made run: 4 training episodes, 2 and 4
+# succeed; periodic evaluations 1/5 and 3/5; 16 updates whose cloned share
+# is the eighth's index / 10 (0.00 for updates 1-2, ..., 0.70 for 15-16).
+figs=$scratch/figs_run
+mkdir -p "$figs"
+{
+  echo "kind,index,success,return,steps,wall_time,env_steps,updates,elapsed"
+  echo "demo,0,1,3,5,0,5,0,0"
+  for i in 1 2 3 4; do echo "train,$i,$(( i % 2 == 0 ? 1 : 0 )),0,5,0,0,0,0"; done
+  echo "eval,0,1,3,5,0,0,0,0"
+} > "$figs/episodes.csv"
+printf '%s\n' "after_episode,successes,episodes,rate,final,updates,elapsed" "2,1,5,0.2,0,8,1" \
+  "4,3,5,0.6,0,16,2" "4,7,10,0.7,1,16,3" > "$figs/evals.csv"
+{
+  echo "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy,max_target,actor_bc_share"
+  for u in $(seq 1 16); do echo "$u,0.25,-1,0.1,1,12.5,nan,1,0,20,0.$(( (u - 1) / 2 ))"; done
+} > "$figs/train.csv"
+printf '%s\n' "final_successes: 7" "final_episodes: 10" "wall_time: 41.6" > "$figs/summary.yaml"
+out=$(/usr/bin/python3 "$src/scripts/run_figures.py" "$figs" 2>&1) &&
+  [ "$out" = "figs_run: final 7/10; 42 s
+evaluations after 2-4 (of 5): 1, 3
+training successes: 2 of 4, first at episode 2
+share cloned by eighths of 16 updates: 0.00, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.70
+at update 16: mean Q 12.5, largest TD target 20.0, critic loss 0.25" ] ||
+  fail "run_figures.py on the hand-made run: $out"
+# Without summary.yaml the run is still running; the smoke runs print their
+# final success; a directory that is no run is named, and the rest still print.
+rm "$figs/summary.yaml"
+out=$(/usr/bin/python3 "$src/scripts/run_figures.py" "$figs" 2>&1) &&
+  [ "$(head -1 <<<"$out")" = "figs_run: running (no summary.yaml)" ] ||
+  fail "run_figures.py on a run without summary.yaml: $out"
+out=$(/usr/bin/python3 "$src/scripts/run_figures.py" "$scratch/coder" "$scratch/bc" 2>&1) &&
+  grep -q "^coder: final [0-9]*/[0-9]*; " <<<"$out" && grep -qx "bc: final [0-9]*/[0-9]*; [0-9]* s" <<<"$out" ||
+  fail "run_figures.py on the smoke runs: $out"
+status=0
+out=$(/usr/bin/python3 "$src/scripts/run_figures.py" "$scratch/nothing" "$scratch/coder" 2>&1) || status=$?
+[ "$status" -eq 1 ] && grep -qx "run_figures.py: $scratch/nothing: no episodes.csv, not a coder_experiment run directory" <<<"$out" &&
+  grep -q "^coder: final " <<<"$out" || fail "run_figures.py on a directory that is no run: status $status: $out"
+out=$(/usr/bin/python3 "$src/scripts/run_figures.py" 2>&1) && fail "run_figures.py without a run exited 0"
+grep -q "^Usage: scripts/run_figures.py RUN_DIR" <<<"$out" || fail "run_figures.py without a run: $out"
+echo "ok: run_figures.py prints a run's figures and names a directory that is no run"
 
 # The replay benchmark empties its directory first: never one that holds
 # anything but replay logs.
