@@ -14,7 +14,10 @@ where the block started and where the goal was. Then the failures by kind
 the goal was across the tray (y) and along it (x), and by how far the block
 had to go, and how many episodes stalled: held the block between the
 fingers at the bottom of the workspace box, on the table, for STALL_STEPS
-steps or more in a row (`stall_steps`: the longest such run). For traces
+steps or more in a row (`stall_steps`: the longest such run), and how
+many of the failures that never lifted the block never even came down over
+it (`reached`: the tcp within 3 cm of it in the table plane, under 5 cm
+high). For traces
 made with --checkpoint (a q column with values), each
 episode's mean q over its steps and the mean of those by outcome (succeeded,
 lifted and failed, never lifted), which tells whether the critic ranks the
@@ -35,6 +38,9 @@ HELD_APERTURE = (0.036, 0.047)  # [m]
 BOTTOM_Z = 0.02  # [m] tcp height
 OVER_BLOCK = 0.03  # [m] tcp to block centre in the table plane
 STALL_STEPS = 10
+# Reaching the block: the tcp over it (OVER_BLOCK) and low enough for the
+# fingers to close on it.
+REACH_Z = 0.05  # [m] tcp height
 
 
 def stall_steps(rows):
@@ -50,6 +56,16 @@ def stall_steps(rows):
         run = run + 1 if held else 0
         longest = max(longest, run)
     return longest
+
+
+def reached(rows):
+    """Whether the tcp ever came down over the block, or None without the tcp columns."""
+    if not {"tcp_x", "tcp_y", "tcp_z"} <= set(rows[0]):
+        return None
+    v = lambda r, key: float(r[key])
+    return any(v(r, "tcp_z") < REACH_Z
+               and math.hypot(v(r, "tcp_x") - v(r, "block_x"), v(r, "tcp_y") - v(r, "block_y")) < OVER_BLOCK
+               for r in rows)
 
 
 def episode(path):
@@ -83,6 +99,7 @@ def episode(path):
         "goal_x": v(rows[0], "goal_x"),
         "goal_y": v(rows[0], "goal_y"),
         "start_dist": dist[0],
+        "reached": reached(rows),
         "stall_steps": stall_steps(rows),
         "mean_q": statistics.mean(qs) if qs else None,
     }
@@ -175,6 +192,9 @@ def main(args):
         print(f"held the block at the bottom for {STALL_STEPS}+ steps in a row: "
               f"{sum(not e['success'] for e in stalled)} failures, "
               f"{sum(e['success'] for e in stalled)} successes")
+    if all(e["reached"] is not None for e in eps):
+        print(f"never came down over the block: {sum(not e['reached'] for e in never)} of the "
+              f"{len(never)} failures that never lifted it")
     for key in BANDS:
         print(f"successes by {key}: {bands(eps, key)}")
     if all(e["mean_q"] is not None for e in eps):

@@ -613,8 +613,9 @@ for key in goal_y goal_x start_dist; do
 done
 # The expert closes and lifts at once: no stall. A hand-made episode that
 # holds the block at the bottom for 12 steps and fails stalled, 12 steps.
-grep -qx "held the block at the bottom for 10+ steps in a row: 0 failures, 0 successes" <<<"$out" ||
-  fail "move_traces.py: a stall in the expert's episode: $out"
+grep -qx "held the block at the bottom for 10+ steps in a row: 0 failures, 0 successes" <<<"$out" &&
+  grep -qx "never came down over the block: 0 of the 0 failures that never lifted it" <<<"$out" ||
+  fail "move_traces.py: a stall in the expert's episode, or a failure that never came down: $out"
 {
   echo "step,tcp_x,tcp_y,tcp_z,aperture,goal_x,goal_y,block_x,block_y,block_z,success"
   for i in $(seq 0 14); do
@@ -624,8 +625,14 @@ grep -qx "held the block at the bottom for 10+ steps in a row: 0 failures, 0 suc
 } > "$scratch/stall7.csv"
 out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/stall7.csv" 2>&1) &&
   grep -qx "held the block at the bottom for 10+ steps in a row: 1 failures, 0 successes" <<<"$out" &&
-  grep -q "^7 0 .* 12 -$" <<<"$out" ||
+  grep -q "^7 0 .* 12 -$" <<<"$out" &&
+  grep -qx "never came down over the block: 0 of the 1 failures that never lifted it" <<<"$out" ||
   fail "move_traces.py on a stalled episode: $out"
+# The same episode with the tcp kept 10 cm up never came down over the block.
+awk -F, -v OFS=, 'NR > 1 { $4 = 0.10 } 1' "$scratch/stall7.csv" > "$scratch/high8.csv"
+out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/high8.csv" 2>&1) &&
+  grep -qx "never came down over the block: 1 of the 1 failures that never lifted it" <<<"$out" ||
+  fail "move_traces.py on an episode that never came down: $out"
 # The expert's trace has no critic values, so no mean q by outcome; the same
 # trace with q = the step number (1-50 after the reset row) has mean q 25.5.
 ! grep -q "^mean q by outcome" <<<"$out" || fail "move_traces.py: mean q without q values: $out"
