@@ -43,6 +43,12 @@ STALL_STEPS = 10
 REACH_Z = 0.05  # [m] tcp height
 
 
+def over_block(r):
+    """Whether a step's tcp is over the block's centre in the table plane (OVER_BLOCK)."""
+    v = lambda key: float(r[key])
+    return math.hypot(v("tcp_x") - v("block_x"), v("tcp_y") - v("block_y")) < OVER_BLOCK
+
+
 def stall_steps(rows):
     """Longest run of steps holding the block at the bottom, or None without the columns."""
     if not {"aperture", "tcp_x", "tcp_y", "tcp_z"} <= set(rows[0]):
@@ -51,8 +57,7 @@ def stall_steps(rows):
     for r in rows:
         v = lambda key: float(r[key])
         held = (HELD_APERTURE[0] <= v("aperture") <= HELD_APERTURE[1] and v("tcp_z") < BOTTOM_Z
-                and v("block_z") < LIFTED
-                and math.hypot(v("tcp_x") - v("block_x"), v("tcp_y") - v("block_y")) < OVER_BLOCK)
+                and v("block_z") < LIFTED and over_block(r))
         run = run + 1 if held else 0
         longest = max(longest, run)
     return longest
@@ -62,10 +67,7 @@ def reached(rows):
     """Whether the tcp ever came down over the block, or None without the tcp columns."""
     if not {"tcp_x", "tcp_y", "tcp_z"} <= set(rows[0]):
         return None
-    v = lambda r, key: float(r[key])
-    return any(v(r, "tcp_z") < REACH_Z
-               and math.hypot(v(r, "tcp_x") - v(r, "block_x"), v(r, "tcp_y") - v(r, "block_y")) < OVER_BLOCK
-               for r in rows)
+    return any(float(r["tcp_z"]) < REACH_Z and over_block(r) for r in rows)
 
 
 def episode(path):
