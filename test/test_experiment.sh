@@ -669,6 +669,40 @@ out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/coder/episodes.cs
   fail "move_traces.py took episodes.csv for a trace"
 grep -qF "$scratch/coder/episodes.csv: not a move trace (no block_x" <<<"$out" ||
   fail "move_traces.py on episodes.csv: $out"
+# scripts/switch_traces.py sums up switch traces: the scripted expert flips
+# the switch, and the summary places it in one band of each kind.
+"$view" --task switch --seed 5 --policy expert --out "$scratch/switch5" --every 50 \
+  --trace "$scratch/switch5.csv" > /dev/null 2>&1 || fail "sim_view: no switch trace"
+out=$(/usr/bin/python3 "$src/scripts/switch_traces.py" "$scratch/switch5.csv" 2>&1) &&
+  grep -qx "episodes 1, successes 1" <<<"$out" &&
+  grep -q "^failures 0: " <<<"$out" || fail "switch_traces.py on the expert: $out"
+for key in goal_x goal_y; do
+  [ "$(grep "^successes by $key: " <<<"$out" | grep -o ' 1/1' | wc -l)" = 1 ] ||
+    fail "switch_traces.py: the expert's episode is not in one $key band: $out"
+done
+# Three hand-made failures with the switch at x 0.40: the tcp starts on it,
+# goes 10 cm back and ends at the box's near edge (0.23), short of it (0.30)
+# or past it (0.41). The start pose does not count as an approach.
+mkdir -p "$scratch/sw"
+for end in 3:0.23 7:0.30 8:0.41; do
+  {
+    echo "step,tcp_x,tcp_y,tcp_z,aperture,goal_x,goal_y,goal_z,success"
+    echo "0,0.40,0.00,0.15,0.08,0.40,0.00,0.02,0"
+    echo "1,0.30,0.00,0.10,0.08,0.40,0.00,0.02,0"
+    echo "2,${end#*:},0.00,0.10,0.08,0.40,0.00,0.02,0"
+  } > "$scratch/sw/t0${end%%:*}.csv"
+done
+out=$(/usr/bin/python3 "$src/scripts/switch_traces.py" "$scratch"/sw/t0*.csv 2>&1) &&
+  grep -qx "failures 3: ended at the box's near edge (x < 0.24) 1, short of the switch elsewhere 1, at or past it 1" <<<"$out" &&
+  grep -qx "03 0.400 0.000 0 - 0.100 0.230 0.000 0.100" <<<"$out" &&
+  grep -qx "08 0.400 0.000 0 - 0.010 0.410 0.000 0.100" <<<"$out" ||
+  fail "switch_traces.py on hand-made failures: $out"
+out=$(/usr/bin/python3 "$src/scripts/switch_traces.py" "$scratch/coder/episodes.csv" 2>&1) &&
+  fail "switch_traces.py took episodes.csv for a trace"
+grep -qF "$scratch/coder/episodes.csv: not a switch trace (no goal_x" <<<"$out" ||
+  fail "switch_traces.py on episodes.csv: $out"
+out=$(/usr/bin/python3 "$src/scripts/switch_traces.py" 2>&1) && fail "switch_traces.py with no traces exited 0"
+grep -qF "Usage: scripts/switch_traces.py <trace.csv>" <<<"$out" || fail "switch_traces.py with no traces: $out"
 status=0
 out=$("$view" --task reach --out "$scratch/v4" --trace "$scratch/no_such_dir/t.csv" 2>&1) || status=$?
 [ "$status" -eq 1 ] && grep -qF "cannot write the trace file '$scratch/no_such_dir/t.csv'" <<<"$out" ||
