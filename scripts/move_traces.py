@@ -30,6 +30,8 @@ import re
 import statistics
 import sys
 
+from trace_table import bands, print_table
+
 LIFTED = 0.035  # [m] block centre height: 1.5 cm above resting (0.02)
 # Holding the block at the bottom: aperture of a 4 cm block between the
 # fingers, the tcp within 6 mm of the box's floor (z 0.014) and over the
@@ -116,28 +118,6 @@ BANDS = {
 }
 
 
-def bands(eps, key):
-    edges = BANDS[key]
-    cells = []
-    for i, (low, high) in enumerate(zip(edges, edges[1:])):
-        last = i == len(edges) - 2
-        inside = [e for e in eps if low <= e[key] < high or (last and e[key] == high)]
-        cells.append(f"[{low:.2f}, {high:.2f}{']' if last else ')'} "
-                     f"{sum(e['success'] for e in inside)}/{len(inside)}")
-    outside = [e for e in eps if not edges[0] <= e[key] <= edges[-1]]
-    if outside:
-        cells.append(f"outside {sum(e['success'] for e in outside)}/{len(outside)}")
-    return ", ".join(cells)
-
-
-def cell(x):
-    if x is None:
-        return "-"
-    if isinstance(x, bool):
-        return str(int(x))
-    return f"{x:.3f}" if isinstance(x, float) else str(x)
-
-
 def plot(eps, path):
     import matplotlib
 
@@ -174,10 +154,7 @@ def main(args):
     if not args:
         raise SystemExit(__doc__.strip().splitlines()[2])
     eps = [episode(p) for p in args]
-    keys = list(eps[0])
-    print(" ".join(keys))
-    for e in eps:
-        print(" ".join(cell(e[k]) for k in keys))
+    print_table(eps)
     fails = [e for e in eps if not e["success"]]
     never = [e for e in fails if e["lift_step"] is None]
     lost = [e for e in fails if e["lift_step"] is not None and not e["held_at_end"]]
@@ -198,7 +175,7 @@ def main(args):
         print(f"never came down over the block: {sum(not e['reached'] for e in never)} of the "
               f"{len(never)} failures that never lifted it")
     for key in BANDS:
-        print(f"successes by {key}: {bands(eps, key)}")
+        print(f"successes by {key}: {bands(eps, key, BANDS[key])}")
     if all(e["mean_q"] is not None for e in eps):
         groups = (("succeeded", [e for e in eps if e["success"]]), ("lifted and failed", lost + held),
                   ("never lifted", never))

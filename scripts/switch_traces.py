@@ -18,6 +18,8 @@ import os
 import re
 import sys
 
+from trace_table import bands, print_table
+
 # Bands of the summary [m]; the switch's range is config/tasks/switch.yaml's
 # object_x, object_y.
 BANDS = {
@@ -64,36 +66,11 @@ def episode(path):
     }
 
 
-def bands(eps, key):
-    edges = BANDS[key]
-    cells = []
-    for i, (low, high) in enumerate(zip(edges, edges[1:])):
-        last = i == len(edges) - 2
-        inside = [e for e in eps if low <= e[key] < high or (last and e[key] == high)]
-        cells.append(f"[{low:.2f}, {high:.2f}{']' if last else ')'} "
-                     f"{sum(e['success'] for e in inside)}/{len(inside)}")
-    outside = [e for e in eps if not edges[0] <= e[key] <= edges[-1]]
-    if outside:
-        cells.append(f"outside {sum(e['success'] for e in outside)}/{len(outside)}")
-    return ", ".join(cells)
-
-
-def cell(x):
-    if x is None:
-        return "-"
-    if isinstance(x, bool):
-        return str(int(x))
-    return f"{x:.3f}" if isinstance(x, float) else str(x)
-
-
 def main(args):
     if not args or args[0].startswith("-"):
         raise SystemExit(__doc__.strip().splitlines()[2])
     eps = [episode(p) for p in args]
-    keys = list(eps[0])
-    print(" ".join(keys))
-    for e in eps:
-        print(" ".join(cell(e[k]) for k in keys))
+    print_table(eps)
     fails = [e for e in eps if not e["success"]]
     near = box_min_x()
     edge = [e for e in fails if e["end_tcp_x"] < near + EDGE]
@@ -103,7 +80,7 @@ def main(args):
     print(f"failures {len(fails)}: ended at the box's near edge (x < {near + EDGE:.2f}) "
           f"{len(edge)}, short of the switch elsewhere {len(short)}, at or past it {rest}")
     for key in BANDS:
-        print(f"successes by {key}: {bands(eps, key)}")
+        print(f"successes by {key}: {bands(eps, key, BANDS[key])}")
 
 
 if __name__ == "__main__":
