@@ -24,13 +24,12 @@ lifted and failed, never lifted), which tells whether the critic ranks the
 outcomes. --plot draws each episode's goal and block start on the tray,
 successes and failures apart.
 """
-import csv
 import math
 import re
 import statistics
 import sys
 
-from trace_table import bands, print_table
+from trace_table import bands, print_table, read_rows
 
 LIFTED = 0.035  # [m] block centre height: 1.5 cm above resting (0.02)
 # Holding the block at the bottom: aperture of a 4 cm block between the
@@ -73,12 +72,7 @@ def reached(rows):
 
 
 def episode(path):
-    rows = list(csv.DictReader(open(path)))
-    if not rows:
-        raise SystemExit(f"{path}: no rows")
-    missing = {"step", "block_x", "block_y", "block_z", "goal_x", "goal_y", "success"} - set(rows[0])
-    if missing:
-        raise SystemExit(f"{path}: not a move trace (no {', '.join(sorted(missing))})")
+    rows = read_rows(path, ("step", "block_x", "block_y", "block_z", "goal_x", "goal_y", "success"), "move")
     v = lambda row, key: float(row[key])
     dist = [math.hypot(v(r, "block_x") - v(r, "goal_x"), v(r, "block_y") - v(r, "goal_y")) for r in rows]
     lifted = [i for i, r in enumerate(rows) if v(r, "block_z") > LIFTED]
@@ -151,7 +145,7 @@ def main(args):
         if len(args) < 2:
             raise SystemExit("--plot needs a file name")
         plot_path, args = args[1], args[2:]
-    if not args:
+    if not args or args[0].startswith("-"):
         raise SystemExit(__doc__.strip().splitlines()[2])
     eps = [episode(p) for p in args]
     print_table(eps)

@@ -12,13 +12,12 @@ where the tcp ended: at the near edge of the workspace box (config/sim.yaml's
 box_min x, within 1 cm), short of the switch elsewhere (more than 3 cm nearer
 the robot than it), or past that.
 """
-import csv
 import math
 import os
 import re
 import sys
 
-from trace_table import bands, print_table
+from trace_table import bands, print_table, read_rows
 
 # Bands of the summary [m]; the switch's range is config/tasks/switch.yaml's
 # object_x, object_y.
@@ -41,13 +40,7 @@ def box_min_x():
 
 
 def episode(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        raise SystemExit(f"{path}: no rows")
-    missing = {"step", "tcp_x", "tcp_y", "tcp_z", "goal_x", "goal_y", "success"} - set(rows[0])
-    if missing:
-        raise SystemExit(f"{path}: not a switch trace (no {', '.join(sorted(missing))})")
+    rows = read_rows(path, ("step", "tcp_x", "tcp_y", "tcp_z", "goal_x", "goal_y", "success"), "switch")
     v = lambda row, key: float(row[key])
     success = [int(r["step"]) for r in rows if r["success"] == "1"]
     scene = re.findall(r"\d+", os.path.basename(path))

@@ -1,6 +1,24 @@
-"""The per-episode table and the success bands that move_traces.py and
-switch_traces.py print for traced episodes (dicts of one episode's figures,
-with a boolean "success")."""
+"""What move_traces.py and switch_traces.py share: reading a trace, and the
+per-episode table and the success bands they print for traced episodes
+(dicts of one episode's figures, with a boolean "success")."""
+import csv
+
+
+def read_rows(path, needed, kind):
+    """The rows of the trace CSV at path, which must hold the columns in needed;
+    a file that cannot be read, is empty or lacks one ends the program with a
+    message naming the file (kind: "move", "switch")."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, UnicodeDecodeError, csv.Error) as err:
+        raise SystemExit(f"{path}: cannot read: {err}")
+    if not rows:
+        raise SystemExit(f"{path}: no rows")
+    missing = set(needed) - set(rows[0])
+    if missing:
+        raise SystemExit(f"{path}: not a {kind} trace (no {', '.join(sorted(missing))})")
+    return rows
 
 
 def cell(x):

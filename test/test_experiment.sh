@@ -643,7 +643,9 @@ out=$(/usr/bin/python3 "$src/scripts/move_traces.py" "$scratch/move5q.csv" 2>&1)
 out=$(/usr/bin/python3 "$src/scripts/move_traces.py" --plot "$scratch/goals.png" "$scratch/move5.csv" 2>&1) &&
   grep -qx "plot: $scratch/goals.png" <<<"$out" && [ -s "$scratch/goals.png" ] ||
   fail "move_traces.py --plot: $out"
-for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--plot goals.png]"; do
+for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--plot goals.png]" \
+           "--help:Usage: scripts/move_traces.py [--plot goals.png]" \
+           "$scratch/none.csv:$scratch/none.csv: cannot read: "; do
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$(/usr/bin/python3 "$src/scripts/move_traces.py" ${bad%%:*} 2>&1) && fail "move_traces.py '${bad%%:*}' exited 0"
   grep -qF -- "${bad#*:}" <<<"$out" || fail "move_traces.py '${bad%%:*}': $out"
@@ -703,6 +705,9 @@ grep -qF "$scratch/coder/episodes.csv: not a switch trace (no goal_x" <<<"$out" 
   fail "switch_traces.py on episodes.csv: $out"
 out=$(/usr/bin/python3 "$src/scripts/switch_traces.py" 2>&1) && fail "switch_traces.py with no traces exited 0"
 grep -qF "Usage: scripts/switch_traces.py <trace.csv>" <<<"$out" || fail "switch_traces.py with no traces: $out"
+out=$(/usr/bin/python3 "$src/scripts/switch_traces.py" "$scratch/none.csv" 2>&1) &&
+  fail "switch_traces.py on a missing file exited 0"
+grep -qF "$scratch/none.csv: cannot read: " <<<"$out" || fail "switch_traces.py on a missing file: $out"
 status=0
 out=$("$view" --task reach --out "$scratch/v4" --trace "$scratch/no_such_dir/t.csv" 2>&1) || status=$?
 [ "$status" -eq 1 ] && grep -qF "cannot write the trace file '$scratch/no_such_dir/t.csv'" <<<"$out" ||
