@@ -303,6 +303,8 @@ if(CATKIN_ENABLE_TESTING)
   # Source checks that run with every test command.
   add_test(NAME ros_free_sources
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_ros_free.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME script_options
+    COMMAND ${PROJECT_SOURCE_DIR}/test/test_scripts.sh ${PROJECT_SOURCE_DIR})
   find_program(CLANG_FORMAT_PROGRAM clang-format)
   if(CLANG_FORMAT_PROGRAM)
     add_test(NAME clang_format

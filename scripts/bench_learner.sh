@@ -8,6 +8,8 @@
 # by 20 %.
 # Usage: bench_learner.sh <catkin workspace> [rounds]
 set -euo pipefail
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
+[[ ${1:-} != -* ]] || { echo "bench_learner.sh: unknown option '$1'" >&2; echo "usage: bench_learner.sh <catkin workspace> [rounds]" >&2; exit 2; }
 ws=${1:?usage: bench_learner.sh <catkin workspace> [rounds]}
 rounds=${2:-3}
 export PATH=/usr/bin:/bin:$PATH

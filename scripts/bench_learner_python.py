@@ -6,6 +6,7 @@ compared with. Prints `sac updates/s: X` and `contrastive iterations/s: Y`.
 Sizes: 2 cameras (6 channels), 100 px images randomly cropped to 84, batch 128.
 """
 import math
+import sys
 import time
 
 import numpy as np
@@ -13,6 +14,13 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+if sys.argv[1:2] in (["-h"], ["--help"]):
+    print(__doc__.strip())
+    sys.exit(0)
+if sys.argv[1:]:
+    print(f"bench_learner_python.py: takes no arguments, got {sys.argv[1:]}\n"
+          "Usage: scripts/bench_learner_python.py", file=sys.stderr)
+    sys.exit(2)
 torch.set_num_threads(2)
 torch.manual_seed(0)
 BATCH, CHANNELS, IMAGE, CROP, FEATURE, HIDDEN, ACTIONS = 128, 6, 100, 84, 50, 1024, 4

@@ -119,8 +119,11 @@ def main(argv):
             title = argv[i + 1]
             i += 2
         elif argv[i] in ("-h", "--help"):
-            print(USAGE)
+            print(__doc__.strip())
             return
+        elif argv[i].startswith("-"):
+            print(f"critic_check.py: unknown option '{argv[i]}'\n{USAGE}", file=sys.stderr)
+            sys.exit(2)
         else:
             paths.append(argv[i])
             i += 1

@@ -5,6 +5,8 @@
 # the script returns in well under a second without touching apt. Needs root
 # (or sudo) and Debian 12's archive; nothing else is downloaded.
 set -euo pipefail
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
+[ $# -eq 0 ] || { echo "install_deps.sh: takes no arguments, got '$1'" >&2; echo "usage: install_deps.sh" >&2; exit 2; }
 
 packages=(
   # Build tools and ROS 1 (catkin lives in /usr on Debian).

@@ -7,6 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-all}
+case $mode in
+  -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;;
+  all | --format-only | --fix) ;;
+  *) echo "lint.sh: unknown option '$mode'" >&2; echo "usage: lint.sh [--format-only | --fix]" >&2; exit 2 ;;
+esac
 
 mapfile -t sources < <(git ls-files --cached --others --exclude-standard -- \
   'include/*.h' 'src/*.cpp' 'src/*.h' 'test/*.cpp' 'test/*.h' | while read -r f; do

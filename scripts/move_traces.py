@@ -140,13 +140,20 @@ def plot(eps, path):
 
 
 def main(args):
+    if args[:1] in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        return
     plot_path = None
     if args[:1] == ["--plot"]:
         if len(args) < 2:
             raise SystemExit("--plot needs a file name")
         plot_path, args = args[1], args[2:]
-    if not args or args[0].startswith("-"):
-        raise SystemExit(__doc__.strip().splitlines()[2])
+    bad = [a for a in args if a.startswith("-")]
+    if bad or not args:
+        print(f"move_traces.py: unknown option '{bad[0]}'" if bad else "move_traces.py: expected at least one trace",
+              file=sys.stderr)
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        sys.exit(2)
     eps = [episode(p) for p in args]
     print_table(eps)
     fails = [e for e in eps if not e["success"]]

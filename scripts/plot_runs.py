@@ -22,8 +22,15 @@ def read(path):
 
 
 def main():
-    if len(sys.argv) < 3:
-        sys.exit(__doc__)
+    if sys.argv[1:2] in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        return
+    bad = [a for a in sys.argv[1:] if a.startswith("-")]
+    if bad or len(sys.argv) < 3:
+        print(f"plot_runs.py: unknown option '{bad[0]}'" if bad else "plot_runs.py: expected an output file "
+              "and at least one run directory", file=sys.stderr)
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        sys.exit(2)
     out, runs = sys.argv[1], sys.argv[2:]
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     # The default cycle has 10 colours; more runs than that get 20, so that no

@@ -5,6 +5,8 @@
 # running or was interrupted: its logs are copied as <name>_partial.
 # Usage: scripts/publish_run.sh <run dir> <name, e.g. pickup_coder_bf16_ups4_s0>
 set -euo pipefail
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
+[[ ${1:-} != -* ]] || { echo "publish_run.sh: unknown option '$1'" >&2; echo "usage: publish_run.sh <run dir> <name>" >&2; exit 2; }
 run=${1:?usage: publish_run.sh <run dir> <name>}
 name=${2:?usage: publish_run.sh <run dir> <name>}
 root=$(cd "$(dirname "$0")/.." && pwd)

@@ -35,6 +35,7 @@ runs=${CODER_RUNS:-$root/runs}
 usage="usage: run_experiments.sh [--jobs N] <queue file> | --status <queue file>"
 jobs=1
 status_only=0
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 if [ "${1:-}" = "--status" ]; then
   status_only=1
   shift
@@ -44,6 +45,7 @@ elif [ "${1:-}" = "--jobs" ]; then
 fi
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || { echo "run_experiments.sh: --jobs '$jobs' is not a whole number >= 1" >&2; echo "$usage" >&2; exit 2; }
 queue=${1:-}
+[[ $queue != -* ]] || { echo "run_experiments.sh: unknown option '$queue'" >&2; echo "$usage" >&2; exit 2; }
 if [ -z "$queue" ] || [ $# -ne 1 ]; then echo "$usage" >&2; exit 2; fi
 [ -f "$queue" ] || { echo "run_experiments.sh: no queue file $queue" >&2; exit 2; }
 

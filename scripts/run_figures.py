@@ -114,8 +114,15 @@ def figures(run):
 
 
 def main():
-    if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
-        sys.exit(__doc__)
+    if sys.argv[1:2] in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        return
+    bad = [a for a in sys.argv[1:] if a.startswith("-")]
+    if bad or len(sys.argv) < 2:
+        print(f"run_figures.py: unknown option '{bad[0]}'" if bad else "run_figures.py: expected at least one "
+              "run directory", file=sys.stderr)
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        sys.exit(2)
     status = 0
     for i, run in enumerate(sys.argv[1:]):
         try:

@@ -3,6 +3,8 @@
 # own master on 127.0.0.1, source checks) with ctest and exits non-zero when any
 # test fails or crashes. Usage: scripts/run_tests.sh <catkin build dir>
 set -euo pipefail
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
+[[ ${1:-} != -* ]] || { echo "run_tests.sh: unknown option '$1'" >&2; echo "usage: run_tests.sh <catkin build dir> [ctest options]" >&2; exit 2; }
 build=${1:?usage: run_tests.sh <catkin build dir>}
 export PATH=/usr/bin:/bin:$PATH
 export ROS_HOSTNAME=127.0.0.1 ROS_IP=127.0.0.1

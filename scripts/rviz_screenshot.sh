@@ -5,6 +5,8 @@
 # target and the last episode's result.
 # Usage: scripts/rviz_screenshot.sh [out.png] [task]
 set -euo pipefail
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
+[[ ${1:-} != -* ]] || { echo "rviz_screenshot.sh: unknown option '$1'" >&2; echo "usage: rviz_screenshot.sh [out.png] [task]" >&2; exit 2; }
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$root/docs/rviz.png}
 task=${2:-pickup}

@@ -60,8 +60,15 @@ def episode(path):
 
 
 def main(args):
-    if not args or args[0].startswith("-"):
-        raise SystemExit(__doc__.strip().splitlines()[2])
+    if args[:1] in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        return
+    bad = [a for a in args if a.startswith("-")]
+    if bad or not args:
+        print(f"switch_traces.py: unknown option '{bad[0]}'" if bad else "switch_traces.py: expected at least one trace",
+              file=sys.stderr)
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        sys.exit(2)
     eps = [episode(p) for p in args]
     print_table(eps)
     fails = [e for e in eps if not e["success"]]

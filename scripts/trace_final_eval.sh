@@ -25,6 +25,7 @@
 # run directory that lacks a file.
 # CODER_SIM_VIEW=<binary> replaces the workspace's coder_sim_view.
 set -uo pipefail
+case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
 root=$(cd "$(dirname "$0")/.." && pwd)
 view=${CODER_SIM_VIEW:-$root/catkin_ws/devel/lib/coder/coder_sim_view}
 usage="usage: trace_final_eval.sh <run dir> <out dir> [--episodes N] [--config F] [--expert]"
@@ -34,6 +35,7 @@ die() {
   exit 2
 }
 
+[[ ${1:-} != -* ]] || die "unknown option '$1'" usage
 [ $# -ge 2 ] || die "expected a run directory and an output directory" usage
 run=${1%/}
 out=${2%/}

@@ -28,6 +28,10 @@ def main(src, dst):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit(__doc__)
+    if sys.argv[1:2] in (["-h"], ["--help"]):
+        print(__doc__)
+        sys.exit(0)
+    if len(sys.argv) != 3 or any(a.startswith("-") for a in sys.argv[1:]):
+        print(f"xwd_to_png.py: expected IN.xwd and OUT.png, got {sys.argv[1:]}\n{__doc__}", file=sys.stderr)
+        sys.exit(2)
     main(sys.argv[1], sys.argv[2])

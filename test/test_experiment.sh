@@ -644,7 +644,6 @@ out=$(/usr/bin/python3 "$src/scripts/move_traces.py" --plot "$scratch/goals.png"
   grep -qx "plot: $scratch/goals.png" <<<"$out" && [ -s "$scratch/goals.png" ] ||
   fail "move_traces.py --plot: $out"
 for bad in "--plot:--plot needs a file name" ":Usage: scripts/move_traces.py [--plot goals.png]" \
-           "--help:Usage: scripts/move_traces.py [--plot goals.png]" \
            "$scratch/none.csv:$scratch/none.csv: cannot read: "; do
   # shellcheck disable=SC2086  # the options are split on purpose
   out=$(/usr/bin/python3 "$src/scripts/move_traces.py" ${bad%%:*} 2>&1) && fail "move_traces.py '${bad%%:*}' exited 0"
