@@ -35,6 +35,12 @@ def fail(message):
     sys.exit(f"critic_check.py: {message}")
 
 
+def bad_option(message):
+    """A malformed command line: the message and the usage, exit status 2."""
+    print(f"critic_check.py: {message}\n{USAGE}", file=sys.stderr)
+    sys.exit(2)
+
+
 def episode(path, discount):
     try:
         rows = list(csv.DictReader(open(path)))
@@ -100,37 +106,36 @@ def main(argv):
     while i < len(argv):
         if argv[i] == "--discount":
             if i + 1 >= len(argv):
-                fail("--discount needs a value")
+                bad_option("--discount needs a value")
             try:
                 discount = float(argv[i + 1])
             except ValueError:
-                fail(f"--discount: '{argv[i + 1]}' is not a number")
+                bad_option(f"--discount: '{argv[i + 1]}' is not a number")
             if not 0.0 <= discount < 1.0:
-                fail(f"--discount: {discount} is outside [0, 1)")
+                bad_option(f"--discount: {discount} is outside [0, 1)")
             i += 2
         elif argv[i] == "--plot":
             if i + 1 >= len(argv):
-                fail("--plot needs a file name")
+                bad_option("--plot needs a file name")
             plot_path = argv[i + 1]
             i += 2
         elif argv[i] == "--title":
             if i + 1 >= len(argv):
-                fail("--title needs a value")
+                bad_option("--title needs a value")
             title = argv[i + 1]
             i += 2
         elif argv[i] in ("-h", "--help"):
             print(__doc__.strip())
             return
         elif argv[i].startswith("-"):
-            print(f"critic_check.py: unknown option '{argv[i]}'\n{USAGE}", file=sys.stderr)
-            sys.exit(2)
+            bad_option(f"unknown option '{argv[i]}'")
         else:
             paths.append(argv[i])
             i += 1
     if not paths:
-        sys.exit(USAGE)
+        bad_option("expected at least one trace")
     if title is not None and plot_path is None:
-        fail("--title needs --plot")
+        bad_option("--title needs --plot")
     episodes = [episode(p, discount) for p in paths]
     print(f"{'episode':40s} success return      q0      G0  mean(q-G)")
     for e in episodes:

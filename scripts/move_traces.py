@@ -146,7 +146,8 @@ def main(args):
     plot_path = None
     if args[:1] == ["--plot"]:
         if len(args) < 2:
-            raise SystemExit("--plot needs a file name")
+            print("move_traces.py: --plot needs a file name", file=sys.stderr)
+            sys.exit(2)
         plot_path, args = args[1], args[2:]
     bad = [a for a in args if a.startswith("-")]
     if bad or not args:
