@@ -27,8 +27,7 @@ heads it.
 import csv
 import sys
 
-USAGE = ("Usage: scripts/critic_check.py [--discount 0.99] [--plot q.png [--title T]] "
-         "<trace.csv> ...")
+from script_args import refuse
 
 
 def fail(message):
@@ -36,9 +35,7 @@ def fail(message):
 
 
 def bad_option(message):
-    """A malformed command line: the message and the usage, exit status 2."""
-    print(f"critic_check.py: {message}\n{USAGE}", file=sys.stderr)
-    sys.exit(2)
+    refuse("critic_check.py", message, __doc__)
 
 
 def episode(path, discount):

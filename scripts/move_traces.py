@@ -29,6 +29,7 @@ import re
 import statistics
 import sys
 
+from script_args import answer_help, positional, refuse
 from trace_table import bands, print_table, read_rows
 
 LIFTED = 0.035  # [m] block centre height: 1.5 cm above resting (0.02)
@@ -140,22 +141,13 @@ def plot(eps, path):
 
 
 def main(args):
-    if args[:1] in (["-h"], ["--help"]):
-        print(__doc__.strip())
-        return
+    answer_help(args, __doc__)
     plot_path = None
     if args[:1] == ["--plot"]:
         if len(args) < 2:
-            print("move_traces.py: --plot needs a file name", file=sys.stderr)
-            sys.exit(2)
+            refuse("move_traces.py", "--plot needs a file name", __doc__)
         plot_path, args = args[1], args[2:]
-    bad = [a for a in args if a.startswith("-")]
-    if bad or not args:
-        print(f"move_traces.py: unknown option '{bad[0]}'" if bad else "move_traces.py: expected at least one trace",
-              file=sys.stderr)
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
-        sys.exit(2)
-    eps = [episode(p) for p in args]
+    eps = [episode(p) for p in positional(args, "move_traces.py", __doc__, 1, "at least one trace")]
     print_table(eps)
     fails = [e for e in eps if not e["success"]]
     never = [e for e in fails if e["lift_step"] is None]

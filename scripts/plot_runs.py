@@ -14,6 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from script_args import answer_help, positional  # noqa: E402
 
 
 def read(path):
@@ -22,16 +23,9 @@ def read(path):
 
 
 def main():
-    if sys.argv[1:2] in (["-h"], ["--help"]):
-        print(__doc__.strip())
-        return
-    bad = [a for a in sys.argv[1:] if a.startswith("-")]
-    if bad or len(sys.argv) < 3:
-        print(f"plot_runs.py: unknown option '{bad[0]}'" if bad else "plot_runs.py: expected an output file "
-              "and at least one run directory", file=sys.stderr)
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
-        sys.exit(2)
-    out, runs = sys.argv[1], sys.argv[2:]
+    answer_help(sys.argv[1:], __doc__)
+    out, *runs = positional(sys.argv[1:], "plot_runs.py", __doc__, 2,
+                            "an output file and at least one run directory")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     # The default cycle has 10 colours; more runs than that get 20, so that no
     # two curves share one.

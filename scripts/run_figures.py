@@ -18,6 +18,8 @@ import math
 import os
 import sys
 
+from script_args import answer_help, positional
+
 
 def read_csv(path):
     with open(path, newline="") as f:
@@ -114,17 +116,10 @@ def figures(run):
 
 
 def main():
-    if sys.argv[1:2] in (["-h"], ["--help"]):
-        print(__doc__.strip())
-        return
-    bad = [a for a in sys.argv[1:] if a.startswith("-")]
-    if bad or len(sys.argv) < 2:
-        print(f"run_figures.py: unknown option '{bad[0]}'" if bad else "run_figures.py: expected at least one "
-              "run directory", file=sys.stderr)
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
-        sys.exit(2)
+    answer_help(sys.argv[1:], __doc__)
+    runs = positional(sys.argv[1:], "run_figures.py", __doc__, 1, "at least one run directory")
     status = 0
-    for i, run in enumerate(sys.argv[1:]):
+    for i, run in enumerate(runs):
         try:
             lines = figures(run)
         except (ValueError, KeyError, OSError) as e:

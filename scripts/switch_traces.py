@@ -17,6 +17,7 @@ import os
 import re
 import sys
 
+from script_args import answer_help, positional
 from trace_table import bands, print_table, read_rows
 
 # Bands of the summary [m]; the switch's range is config/tasks/switch.yaml's
@@ -60,16 +61,8 @@ def episode(path):
 
 
 def main(args):
-    if args[:1] in (["-h"], ["--help"]):
-        print(__doc__.strip())
-        return
-    bad = [a for a in args if a.startswith("-")]
-    if bad or not args:
-        print(f"switch_traces.py: unknown option '{bad[0]}'" if bad else "switch_traces.py: expected at least one trace",
-              file=sys.stderr)
-        print(__doc__.strip().splitlines()[2], file=sys.stderr)
-        sys.exit(2)
-    eps = [episode(p) for p in args]
+    answer_help(args, __doc__)
+    eps = [episode(p) for p in positional(args, "switch_traces.py", __doc__, 1, "at least one trace")]
     print_table(eps)
     fails = [e for e in eps if not e["success"]]
     near = box_min_x()

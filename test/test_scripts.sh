@@ -6,7 +6,7 @@
 # Usage: test/test_scripts.sh [source root]
 set -uo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
-modules=" trace_table.py "
+modules=" script_args.py trace_table.py "
 failures=0
 fail() {
   echo "FAIL: $1"
