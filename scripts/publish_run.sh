@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Copies the logs of a coder_experiment run directory (not its checkpoints or
-# replay buffer) into docs/results/runs/<name>, and prints the summary line
-# docs/RESULTS.md tables are made from. A run without summary.yaml is still
-# running or was interrupted: its logs are copied as <name>_partial.
+# replay buffer) into docs/results/runs/<name>, and prints the figures
+# docs/RESULTS.md tables are made from (scripts/run_figures.py on the copy).
+# A run without summary.yaml is still running or was interrupted: its logs
+# are copied as <name>_partial. CODER_PUBLISHED=<dir> replaces
+# docs/results/runs (the tests use it).
 # Usage: scripts/publish_run.sh <run dir> <name, e.g. pickup_coder_bf16_ups4_s0>
 set -euo pipefail
 case ${1:-} in -h | --help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;; esac
@@ -16,7 +18,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 if [ ! -f "$run/summary.yaml" ]; then
   name=${name}_partial
 fi
-dest=$root/docs/results/runs/$name
+dest=${CODER_PUBLISHED:-$root/docs/results/runs}/$name
 mkdir -p "$dest"
 for f in command.txt machine.txt episodes.csv evals.csv pretrain.csv train.csv summary.yaml warnings.log \
   best_policy.txt best_episodes.csv; do
@@ -25,17 +27,4 @@ for f in command.txt machine.txt episodes.csv evals.csv pretrain.csv train.csv s
   fi
 done
 echo "copied to ${dest#"$root"/}"
-if [ -f "$dest/summary.yaml" ]; then
-  awk -F': ' '{ v[$1] = $2 } END {
-    printf "%s %s: %s/%s final, first success at episode %s (%.0f s), %s episodes in %.0f s, %s updates\n",
-      v["task"], v["method"], v["final_successes"], v["final_episodes"], v["first_success_episode"],
-      v["first_success_wall_time"], v["training_episodes"], v["wall_time"], v["updates"]
-    if (v["best_policy_final_successes"] + 0 >= 0 && v["best_policy_episode"] != "")
-      printf "best policy: after %s episodes (%s/%s in the periodic evaluations), %s/%s final\n",
-        v["best_policy_episode"], v["best_policy_validation_successes"],
-        v["best_policy_validation_episodes"], v["best_policy_final_successes"], v["final_episodes"] }' \
-    "$dest/summary.yaml"
-else
-  echo "partial: evaluations so far (after_episode,successes,episodes,...):"
-  tail -n +2 "$dest/evals.csv"
-fi
+exec /usr/bin/python3 "$root/scripts/run_figures.py" "$dest"

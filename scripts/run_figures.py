@@ -6,7 +6,8 @@ Usage: scripts/run_figures.py RUN_DIR [RUN_DIR ...]
 Per run (a directory under runs/ or a published copy under
 docs/results/runs/): the final success over the final evaluation's scenes and
 the best policy's; the periodic evaluations in order; the training episodes
-that succeeded and the first of them; the share of each SAC batch the
+that succeeded and the first of them (with its wall time, from
+summary.yaml); the share of each SAC batch the
 cloning term cloned (train.csv's actor_bc_share), averaged over each eighth
 of the run's updates; and the last logged update's mean Q, largest TD target
 and critic loss. A run without summary.yaml is still running or was stopped:
@@ -68,6 +69,7 @@ def figures(run):
         raise ValueError(f"{run}: no episodes.csv, not a coder_experiment run directory")
     lines = []
     summary_path = os.path.join(run, "summary.yaml")
+    s = {}
     if os.path.isfile(summary_path):
         s = read_summary(summary_path)
         line = f"final {s['final_successes']}/{s['final_episodes']}"
@@ -95,6 +97,8 @@ def figures(run):
     if train:
         won = [int(e["index"]) for e in train if e["success"] == "1"]
         first = f", first at episode {won[0]}" if won else ", none"
+        if won and number(s.get("first_success_wall_time")) is not None:
+            first += f" ({float(s['first_success_wall_time']):.0f} s)"
         lines.append(f"training successes: {len(won)} of {len(train)}{first}")
 
     train_csv = os.path.join(run, "train.csv")

@@ -15,7 +15,8 @@
 # checkpoint and traces it step by step, and coder_trace_contacts replays a
 # trace with the block's contacts; scripts/critic_check.py sets the
 # critic's values in a trace against the returns; scripts/move_traces.py sums
-# up and plots move traces; scripts/run_figures.py prints a run's figures;
+# up and plots move traces; scripts/run_figures.py prints a run's figures
+# and scripts/publish_run.sh copies a run's logs and prints them;
 # scripts/trace_final_eval.sh replays a run's final
 # evaluation and checks it against the run's log; coder_bench_replay leaves a
 # directory that is not its own alone; the benchmarks name bad input instead
@@ -751,11 +752,12 @@ printf '%s\n' "after_episode,successes,episodes,rate,final,updates,elapsed" "2,1
   echo "updates,critic_loss,actor_loss,alpha,entropy,mean_q,bc_loss,elapsed,policy_entropy,max_target,actor_bc_share"
   for u in $(seq 1 16); do echo "$u,0.25,-1,0.1,1,12.5,nan,1,0,20,0.$(( (u - 1) / 2 ))"; done
 } > "$figs/train.csv"
-printf '%s\n' "final_successes: 7" "final_episodes: 10" "wall_time: 41.6" > "$figs/summary.yaml"
+printf '%s\n' "final_successes: 7" "final_episodes: 10" "wall_time: 41.6" "first_success_wall_time: 12.4" \
+  > "$figs/summary.yaml"
 out=$(/usr/bin/python3 "$src/scripts/run_figures.py" "$figs" 2>&1) &&
   [ "$out" = "figs_run: final 7/10; 42 s
 evaluations after 2-4 (of 5): 1, 3
-training successes: 2 of 4, first at episode 2
+training successes: 2 of 4, first at episode 2 (12 s)
 share cloned by eighths of 16 updates: 0.00, 0.10, 0.20, 0.30, 0.40, 0.50, 0.60, 0.70
 at update 16: mean Q 12.5, largest TD target 20.0, critic loss 0.25" ] ||
   fail "run_figures.py on the hand-made run: $out"
@@ -775,6 +777,30 @@ out=$(/usr/bin/python3 "$src/scripts/run_figures.py" "$scratch/nothing" "$scratc
 out=$(/usr/bin/python3 "$src/scripts/run_figures.py" 2>&1) && fail "run_figures.py without a run exited 0"
 grep -q "^Usage: scripts/run_figures.py RUN_DIR" <<<"$out" || fail "run_figures.py without a run: $out"
 echo "ok: run_figures.py prints a run's figures and names a directory that is no run"
+
+# scripts/publish_run.sh copies a run's logs, never its checkpoints or replay
+# buffer, prints the copy's figures, marks a run without summary.yaml as
+# partial, and refuses a bad name or a directory that is no run.
+published=$scratch/published
+out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$scratch/coder" smoke_s0 2>&1) &&
+  grep -qx "copied to $published/smoke_s0" <<<"$out" && grep -q "^smoke_s0: final [0-9]*/[0-9]*; " <<<"$out" &&
+  cmp -s "$scratch/coder/summary.yaml" "$published/smoke_s0/summary.yaml" &&
+  cmp -s "$scratch/coder/episodes.csv" "$published/smoke_s0/episodes.csv" &&
+  [ -z "$(find "$published/smoke_s0" -name '*.pt' -o -name replay)" ] ||
+  fail "publish_run.sh on the smoke run: $out; copied: $(ls "$published/smoke_s0" 2>&1)"
+echo "--task pickup" > "$figs/command.txt"
+out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$figs" figs 2>&1) &&
+  grep -qx "copied to $published/figs_partial" <<<"$out" && grep -qx "figs_partial: running (no summary.yaml)" <<<"$out" ||
+  fail "publish_run.sh on a run without summary.yaml: $out"
+status=0
+out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$scratch/coder" "a b" 2>&1) || status=$?
+[ "$status" -eq 2 ] && grep -q "name 'a b' may only hold" <<<"$out" || fail "publish_run.sh with a bad name: status $status: $out"
+status=0
+out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$published" x 2>&1) || status=$?
+[ "$status" -eq 2 ] && grep -q "has no command.txt: not a run directory" <<<"$out" ||
+  fail "publish_run.sh on a directory that is no run: status $status: $out"
+[ ! -e "$published/x" ] || fail "publish_run.sh created a copy of a directory that is no run"
+echo "ok: publish_run.sh copies a run's logs and prints its figures"
 
 # The replay benchmark empties its directory first: never one that holds
 # anything but replay logs.
