@@ -782,15 +782,18 @@ echo "ok: run_figures.py prints a run's figures and names a directory that is no
 # buffer, prints the copy's figures, marks a run without summary.yaml as
 # partial, and refuses a bad name or a directory that is no run.
 published=$scratch/published
+# The script names the copy relative to the source root when it lies inside.
+shown=$published
+shown=${shown#"$(cd "$src" && pwd)"/}
 out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$scratch/coder" smoke_s0 2>&1) &&
-  grep -q "^copied to \(.*/\)\{0,1\}published/smoke_s0$" <<<"$out" && grep -q "^smoke_s0: final [0-9]*/[0-9]*; " <<<"$out" &&
+  grep -qx "copied to $shown/smoke_s0" <<<"$out" && grep -q "^smoke_s0: final [0-9]*/[0-9]*; " <<<"$out" &&
   cmp -s "$scratch/coder/summary.yaml" "$published/smoke_s0/summary.yaml" &&
   cmp -s "$scratch/coder/episodes.csv" "$published/smoke_s0/episodes.csv" &&
   [ -z "$(find "$published/smoke_s0" -name '*.pt' -o -name replay)" ] ||
   fail "publish_run.sh on the smoke run: $out; copied: $(ls "$published/smoke_s0" 2>&1)"
 echo "--task pickup" > "$figs/command.txt"
 out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$figs" figs 2>&1) &&
-  grep -q "^copied to \(.*/\)\{0,1\}published/figs_partial$" <<<"$out" && grep -qx "figs_partial: running (no summary.yaml)" <<<"$out" ||
+  grep -qx "copied to $shown/figs_partial" <<<"$out" && grep -qx "figs_partial: running (no summary.yaml)" <<<"$out" ||
   fail "publish_run.sh on a run without summary.yaml: $out"
 status=0
 out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$scratch/coder" "a b" 2>&1) || status=$?
