@@ -53,8 +53,10 @@ sac:
   critic_loss_window: 1000 # [updates]
   critic_target_max: 0     # cap on the critic's TD target, 0 = none; a reward of at most 1 per
                            # step returns at most 1 / (1 - discount) = 100 (never acted on move: docs/RESULTS.md)
-  actor_bc_weight: 0       # Q-filtered cloning of the batch's actions in the actor's loss, 0 = none
-                           # (SAC's own loss, as the paper); a probe on move (docs/RESULTS.md)
+  actor_bc_weight: 0.2     # Q-filtered cloning of the batch's actions in the actor's loss, 0 = none
+                           # (SAC's own loss, as the paper); 0.2 took move from 43 to 95 of 150
+                           # over five seeds and kept the other tasks within a scene of their
+                           # results without it (docs/RESULTS.md); CoDER only, RAD and BC run without
   actor_bc_decay_updates: 0 # [updates] over which that weight falls linearly to 0, 0 = it stays
   actor_bc_demos_only: false # clone only the batch's demo transitions (else any the critic prefers)
   actor_bc_rewarded_only: false # clone only transitions of episodes that earned a reward

@@ -123,7 +123,7 @@ awk -F, 'NR > 1 && !($9 + 0 == $9 && $9 < $5) { bad = 1 } END { exit bad || NR <
 awk -F, 'NR > 1 && !($10 + 0 == $10) { bad = 1 } END { exit bad || NR < 2 }' \
   "$scratch/coder/train.csv" || fail "coder: max_target not a number in train.csv"
 # With the cloning term each row gives the share of the batch it cloned; RAD
-# runs without it.
+# runs without it, though the smoke config (as config/coder.yaml) turns it on.
 awk -F, 'NR > 1 && !($11 + 0 == $11 && $11 >= 0 && $11 <= 1) { bad = 1 } END { exit bad || NR < 2 }' \
   "$scratch/coder/train.csv" || fail "coder: actor_bc_share not a share in train.csv"
 awk -F, 'NR > 1 && $11 != "nan" { bad = 1 } END { exit bad || NR < 2 }' "$scratch/rad/train.csv" ||
@@ -138,6 +138,7 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^critic_target_max: 0$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_bc_weight: 0.4$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_weight: 0$" "$scratch/rad/summary.yaml" &&
+  grep -q "^actor_bc_weight: 0$" "$scratch/bc/summary.yaml" &&
   grep -q "^actor_bc_decay_updates: 100000$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_decay_updates: 0$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_bc_demos_only: true$" "$scratch/coder/summary.yaml" &&

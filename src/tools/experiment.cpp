@@ -753,6 +753,12 @@ int main(int argc, char** argv) {
     if (args.method != "coder" || args.demos == 0) {
       config.replay.demo_fraction = 0.0;
     }
+    // The cloning term is CoDER's: RAD is the paper's SAC baseline (its
+    // actor loss is SAC's own) and BC has no SAC actor loss, so both run
+    // without it whatever the config says, and summary.yaml says 0.
+    if (args.method != "coder") {
+      config.sac.actor_bc_weight = 0.0;
+    }
     if (args.threads > 0) {
       config.threads = args.threads;
     }

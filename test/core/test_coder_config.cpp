@@ -37,6 +37,10 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(d.sac.updates_per_step, 1.0);
   EXPECT_DOUBLE_EQ(c.replay.demo_fraction, 0.5);
   EXPECT_DOUBLE_EQ(d.replay.demo_fraction, 0.0);
+  // The cloning term is on in the file (its results, docs/RESULTS.md), off in
+  // the struct: SAC's own actor loss, as the paper.
+  EXPECT_DOUBLE_EQ(c.sac.actor_bc_weight, 0.2);
+  EXPECT_DOUBLE_EQ(d.sac.actor_bc_weight, 0.0);
   // The file and the struct defaults must not drift apart.
   EXPECT_EQ(c.actor.hidden_dim, d.actor.hidden_dim);
   EXPECT_DOUBLE_EQ(c.sac.init_temperature, d.sac.init_temperature);
@@ -44,7 +48,6 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_DOUBLE_EQ(c.sac.critic_loss_alarm, d.sac.critic_loss_alarm);
   EXPECT_EQ(c.sac.critic_loss_window, d.sac.critic_loss_window);
   EXPECT_DOUBLE_EQ(c.sac.critic_target_max, d.sac.critic_target_max);
-  EXPECT_DOUBLE_EQ(c.sac.actor_bc_weight, d.sac.actor_bc_weight);
   EXPECT_DOUBLE_EQ(c.sac.actor_bc_decay_updates, d.sac.actor_bc_decay_updates);
   EXPECT_EQ(c.sac.actor_bc_demos_only, d.sac.actor_bc_demos_only);
   EXPECT_EQ(c.sac.actor_bc_rewarded_only, d.sac.actor_bc_rewarded_only);

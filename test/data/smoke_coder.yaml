@@ -10,6 +10,7 @@ critic:
   hidden_dim: 64
 sac:
   batch_size: 16
+  actor_bc_weight: 0.2  # config/coder.yaml's: the term is on in CoDER runs
 pretrain:
   iterations: 10
   batch_size: 16
