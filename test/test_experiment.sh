@@ -197,6 +197,9 @@ grep -q "critic_loss_window: 10" "$scratch/watch.yaml" || fail "watch: config no
 [ "$(grep -c "above sac.critic_loss_alarm 1e-09" "$dir/warnings.log")" = 1 ] ||
   fail "watch: expected one warning in warnings.log"
 grep -q "^training_episodes: 1$" "$dir/summary.yaml" || fail "watch: run did not finish"
+# A CoDER run without --actor-bc-weight clones at the config's weight.
+grep -q "^actor_bc_weight: 0.2$" "$dir/summary.yaml" ||
+  fail "watch: summary.yaml does not give the config's actor_bc_weight 0.2"
 echo "ok: critic watch"
 
 # Resume: kill after an online episode the last checkpoint does not cover
