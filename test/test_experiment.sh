@@ -787,8 +787,7 @@ echo "ok: run_figures.py prints a run's figures and names a directory that is no
 # partial, and refuses a bad name or a directory that is no run.
 published=$scratch/published
 # The script names the copy relative to the source root when it lies inside.
-shown=$published
-shown=${shown#"$(cd "$src" && pwd)"/}
+shown=${published#"$(cd "$src" && pwd)"/}
 out=$(CODER_PUBLISHED=$published "$src/scripts/publish_run.sh" "$scratch/coder" smoke_s0 2>&1) &&
   grep -qx "copied to $shown/smoke_s0" <<<"$out" && grep -q "^smoke_s0: final [0-9]*/[0-9]*; " <<<"$out" &&
   cmp -s "$scratch/coder/summary.yaml" "$published/smoke_s0/summary.yaml" &&
