@@ -92,7 +92,8 @@ coder_overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic
 coder_run=(--method coder --demo-fraction 0.5 "${coder_overrides[@]}")
 for method in coder rad bc; do
   dir=$scratch/$method
-  overrides=()
+  # RAD and BC are given the cloning term too: they run without it and say so.
+  overrides=(--actor-bc-weight 0.3)
   [ "$method" != coder ] || overrides=("${coder_overrides[@]}")
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
@@ -111,6 +112,15 @@ for method in coder rad bc; do
     fail "$method: machine.txt does not name the machine"
   grep -q "final evaluation" "$dir.log" || fail "$method: no final evaluation line"
   echo "ok: $method run"
+done
+# The demo share and the cloning term, given to all three, apply to CoDER
+# only; the others warn that they run with 0.
+! grep -q "warning: --" "$scratch/coder.log" || fail "coder: warned of an option: $(grep warning "$scratch/coder.log")"
+for m in rad bc; do
+  grep -q "^coder_experiment: warning: --demo-fraction 0.5 does not apply to this run (.*); it uses 0$" \
+    "$scratch/$m.log" || fail "$m: no warning that --demo-fraction does not apply"
+  grep -q "^coder_experiment: warning: --actor-bc-weight 0.3 does not apply to this run (.*--method $m runs without it); it uses 0$" \
+    "$scratch/$m.log" || fail "$m: no warning that --actor-bc-weight does not apply"
 done
 [ "$(grep -c '^demo,' "$scratch/coder/episodes.csv")" = 2 ] || fail "coder: expected 2 demo episodes"
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"

@@ -726,6 +726,20 @@ void refuseForeignReplay(const std::string& run_dir) {
   }
 }
 
+// Says on stderr that a number given on the command line does not apply to
+// this run (why: the reason), which sets it to 0 instead. A default run
+// directory's name still carries the option, as it carries every option
+// given.
+void warnUnused(const Args& args, const std::string& option, const std::string& why) {
+  for (std::size_t i = 0; i < kOverrideCount; ++i) {
+    if (option == kOverrides[i].option && args.overrides[i] > 0.0) {
+      std::fprintf(stderr,
+                   "coder_experiment: warning: %s %g does not apply to this run (%s); it uses 0\n",
+                   option.c_str(), args.overrides[i], why.c_str());
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -751,12 +765,18 @@ int main(int argc, char** argv) {
     // run without demos (the buffer then samples uniformly anyway) nor to BC
     // (no SAC batches), so their config, and summary.yaml, say 0.
     if (args.method != "coder" || args.demos == 0) {
+      warnUnused(args, "--demo-fraction",
+                 args.method == "bc"    ? "BC trains on no SAC batches"
+                 : args.method == "rad" ? "RAD has no demos"
+                                        : "--demos 0");
       config.replay.demo_fraction = 0.0;
     }
     // The cloning term is CoDER's: RAD is the paper's SAC baseline (its
     // actor loss is SAC's own) and BC has no SAC actor loss, so both run
     // without it whatever the config says, and summary.yaml says 0.
     if (args.method != "coder") {
+      warnUnused(args, "--actor-bc-weight",
+                 "the cloning term is CoDER's; --method " + args.method + " runs without it");
       config.sac.actor_bc_weight = 0.0;
     }
     if (args.threads > 0) {
