@@ -183,6 +183,15 @@ grep -q "^grasp_hold_steps: 0$" "$scratch/named/runs/pickup_rad_d0_nopre_ghs0_s0
   fail "--grasp-hold-steps 0: no run pickup_rad_d0_nopre_ghs0_s0 saying so: $(ls "$scratch/named/runs")"
 ! grep -q "^grasp_hold_steps:" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ||
   fail "reach: summary.yaml gives a grasp hold"
+# CoDER with no demos and pre-training on has nothing to pre-train on: it is
+# refused before a run directory is made.
+(cd "$scratch/named" &&
+  ! "$exe" --task reach --method coder --demos 0 --episodes 0 --final-eval 0 \
+    --config "$src/test/data/smoke_coder.yaml" > log.nodemos 2>&1) ||
+  fail "coder --demos 0 with pre-training ran"
+grep -q "needs demo_episodes >= 1, or pre-training off" "$scratch/named/log.nodemos" ||
+  fail "coder --demos 0: no clear error: $(cat "$scratch/named/log.nodemos")"
+[ ! -e "$scratch/named/runs/reach_coder_d0_s0" ] || fail "coder --demos 0: left a run directory"
 echo "ok: default run directory name"
 # The summary gives the demo share only where SAC samples demos.
 for m in coder:0.5 rad:0 bc:0; do

@@ -37,6 +37,11 @@ void LoopOptions::validate() const {
   if (method == "bc" && demo_episodes < 1) {
     throw InvalidInput("method bc needs demo_episodes >= 1");
   }
+  if (method == "coder" && pretrain && learn && demo_episodes < 1) {
+    throw InvalidInput(
+        "method coder pre-trains its encoder on the demonstrations and needs demo_episodes >= 1, "
+        "or pre-training off");
+  }
   if (episode_id_stride < 1 || episode_id_offset >= episode_id_stride) {
     throw InvalidInput("loop options: episode_id_offset (" + std::to_string(episode_id_offset) +
                        ") must be below episode_id_stride (" + std::to_string(episode_id_stride) +

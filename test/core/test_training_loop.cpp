@@ -432,6 +432,11 @@ TEST(TrainingLoop, RejectsBadOptions) {
   o.demo_episodes = 0;
   EXPECT_THROW(rig.loop(o), InvalidInput);
   o = options("coder");
+  o.demo_episodes = 0;  // nothing to pre-train the encoder on
+  EXPECT_THROW(rig.loop(o), InvalidInput);
+  o.pretrain = false;
+  EXPECT_NO_THROW(rig.loop(o));
+  o = options("coder");
   o.episodes = -1;  // only an acting-only loop may run until stopped
   EXPECT_THROW(rig.loop(o), InvalidInput);
   o.learn = false;
