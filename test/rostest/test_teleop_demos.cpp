@@ -40,6 +40,7 @@ class Episodes {
     *out = last_;
     return got_;
   }
+  bool connected() const { return sub_.getNumPublishers() > 0; }
 
  private:
   void on(const coder::EpisodeResult::ConstPtr& m) {
@@ -66,6 +67,11 @@ TEST(TeleopDemos, JoystickDemonstrationIsStoredAsADemo) {
   Episodes episodes(nh);
   ASSERT_TRUE(ros::service::waitForService("replay/stats", ros::Duration(60)));
   ASSERT_TRUE(ros::service::waitForService("xarm/step", ros::Duration(60)));
+  // actor/episode is not latched: an episode reported before this test's
+  // subscription has connected to the actor would be lost, so the episode
+  // starts only once it has.
+  ASSERT_TRUE(waitFor([&] { return episodes.connected(); }, 60.0))
+      << "no actor/episode publisher connected";
   ASSERT_EQ(stats().demo_transitions, 0U);
   ASSERT_EQ(::mkfifo(device.c_str(), 0600), 0) << device;
   const int fd = ::open(device.c_str(), O_WRONLY);  // waits for the teleop node
