@@ -61,6 +61,7 @@ sac:
   actor_bc_demos_only: false # clone only the batch's demo transitions (else any the critic prefers)
   actor_bc_rewarded_only: false # clone only transitions of episodes that earned a reward
   actor_bc_unfiltered: false # clone without the Q filter (even actions the critic rates lower)
+  actor_bc_keep_demos: false # clone the demo transitions past the Q filter, the agent's through it
 
 pretrain:
   enabled: true

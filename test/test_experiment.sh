@@ -84,11 +84,11 @@ done
 # The CoDER run also overrides the critic's learning rate, target rate and
 # target bound, the actor's learning rate and its cloning term (with a decay
 # far longer than the run, so every row clones, demos of rewarded episodes
-# only, without the Q filter); the runs that resume copies of it give the
-# same options (coder_run).
+# only, without the Q filter, the demos kept past it); the runs that resume
+# copies of it give the same options (coder_run).
 coder_overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
   --actor-bc-weight 0.4 --actor-bc-decay-updates 100000 --actor-bc-demos-only
-  --actor-bc-rewarded-only --actor-bc-unfiltered)
+  --actor-bc-rewarded-only --actor-bc-unfiltered --actor-bc-keep-demos)
 coder_run=(--method coder --demo-fraction 0.5 "${coder_overrides[@]}")
 for method in coder rad bc; do
   dir=$scratch/$method
@@ -156,7 +156,9 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_rewarded_only: true$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_rewarded_only: false$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_bc_unfiltered: true$" "$scratch/coder/summary.yaml" &&
-  grep -q "^actor_bc_unfiltered: false$" "$scratch/rad/summary.yaml" ||
+  grep -q "^actor_bc_unfiltered: false$" "$scratch/rad/summary.yaml" &&
+  grep -q "^actor_bc_keep_demos: true$" "$scratch/coder/summary.yaml" &&
+  grep -q "^actor_bc_keep_demos: false$" "$scratch/rad/summary.yaml" ||
   fail "summary.yaml does not give the critic and actor settings in effect"
 # Without --run-dir a run is named after its task, method, demos, precision
 # and overrides, the overrides in a fixed order whatever the command line's
@@ -164,12 +166,13 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
 mkdir -p "$scratch/named"
 (cd "$scratch/named" &&
   "$exe" --task reach --method rad --episodes 0 --final-eval 0 --config "$src/test/data/smoke_coder.yaml" \
-    --actor-bc-unfiltered --actor-bc-rewarded-only --actor-bc-demos-only --actor-bc-decay-updates 500 \
+    --actor-bc-keep-demos --actor-bc-unfiltered --actor-bc-rewarded-only --actor-bc-demos-only \
+    --actor-bc-decay-updates 500 \
     --actor-lr 0.0002 --precision fp32 --critic-tau 0.02 --updates-per-step 2 > log 2>&1) ||
   { cat "$scratch/named/log"; fail "run without --run-dir exited non-zero"; }
-[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ] ||
+[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_s0/summary.yaml" ] ||
   fail "default run directory not named as before: $(ls "$scratch/named/runs")"
-grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ||
+grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_s0/summary.yaml" ||
   fail "default-named run: summary.yaml does not give actor_lr 0.0002"
 grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   fail "run with --final-eval 0: no 'no final evaluation' line in $(cat "$scratch/named/log")"
@@ -181,7 +184,7 @@ grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   { cat "$scratch/named/log.pickup"; fail "pickup run with --grasp-hold-steps exited non-zero"; }
 grep -q "^grasp_hold_steps: 0$" "$scratch/named/runs/pickup_rad_d0_nopre_ghs0_s0/summary.yaml" ||
   fail "--grasp-hold-steps 0: no run pickup_rad_d0_nopre_ghs0_s0 saying so: $(ls "$scratch/named/runs")"
-! grep -q "^grasp_hold_steps:" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_s0/summary.yaml" ||
+! grep -q "^grasp_hold_steps:" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_s0/summary.yaml" ||
   fail "reach: summary.yaml gives a grasp hold"
 # CoDER with no demos and pre-training on has nothing to pre-train on: it is
 # refused before a run directory is made.

@@ -95,6 +95,7 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
   sac.read("actor_bc_demos_only", &c.sac.actor_bc_demos_only);
   sac.read("actor_bc_rewarded_only", &c.sac.actor_bc_rewarded_only);
   sac.read("actor_bc_unfiltered", &c.sac.actor_bc_unfiltered);
+  sac.read("actor_bc_keep_demos", &c.sac.actor_bc_keep_demos);
 
   const YamlReader pre = reader.section("pretrain");
   pre.read("enabled", &c.pretrain.enabled);

@@ -370,7 +370,8 @@ Metrics SacAgent::update(const Batch& batch) {
     if (bc_weight > 0.0) {
       // Q-filtered cloning: only the batch actions the critic rates above the
       // policy's own deterministic action pull the actor's mean toward them
-      // (every batch action, with sac.actor_bc_unfiltered).
+      // (every batch action, with sac.actor_bc_unfiltered; the demo actions
+      // whatever the critic says, with sac.actor_bc_keep_demos).
       torch::Tensor filter;
       {
         torch::NoGradGuard no_grad;
@@ -382,6 +383,9 @@ Metrics SacAgent::update(const Batch& batch) {
           const torch::Tensor mu = out.mu.detach();
           const torch::Tensor q_mu = m.minQ(zd, mu);
           filter = (q_batch > q_mu).to(torch::kFloat);
+          if (m.cfg.sac.actor_bc_keep_demos) {
+            filter = torch::max(filter, m.maskOf(batch.is_demo, batch.size));
+          }
         }
         if (m.cfg.sac.actor_bc_demos_only) {
           filter = filter * m.maskOf(batch.is_demo, batch.size);

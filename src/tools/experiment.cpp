@@ -6,7 +6,7 @@
 //                    [--demo-fraction 0.5] [--critic-lr 5e-4] [--critic-tau 0.005]
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
 //                    [--actor-bc-decay-updates 12000] [--actor-bc-demos-only]
-//                    [--actor-bc-rewarded-only] [--actor-bc-unfiltered]
+//                    [--actor-bc-rewarded-only] [--actor-bc-unfiltered] [--actor-bc-keep-demos]
 //                    [--grasp-hold-steps 0] (pickup and move: how long the scripted
 //                    expert of the demos holds the closed gripper still before lifting)
 //                    (each such override also names the default run dir)
@@ -142,6 +142,8 @@ const Switch kSwitches[] = {
      [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_rewarded_only; }},
     {"--actor-bc-unfiltered", "abcunf",
      [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_unfiltered; }},
+    {"--actor-bc-keep-demos", "abckeep",
+     [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_keep_demos; }},
 };
 constexpr std::size_t kSwitchCount = sizeof(kSwitches) / sizeof(kSwitches[0]);
 
@@ -171,8 +173,8 @@ const char* const kUsage =
     "[--episodes N] [--no-pretrain] [--no-aug] [--precision fp32|bf16|auto] "
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
-    "[--actor-bc-demos-only] [--actor-bc-rewarded-only] "
-    "[--actor-bc-unfiltered] [--grasp-hold-steps N] [--run-dir D] [--eval-every N] "
+    "[--actor-bc-demos-only] [--actor-bc-rewarded-only] [--actor-bc-unfiltered] "
+    "[--actor-bc-keep-demos] [--grasp-hold-steps N] [--run-dir D] [--eval-every N] "
     "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
 
 // The entry of kSwitches for an option, or null.
@@ -624,6 +626,7 @@ std::string runSettingsText(const Args& args, const coder::core::CoderConfig& co
       << "\nactor_bc_demos_only: " << yes(config.sac.actor_bc_demos_only)
       << "\nactor_bc_rewarded_only: " << yes(config.sac.actor_bc_rewarded_only)
       << "\nactor_bc_unfiltered: " << yes(config.sac.actor_bc_unfiltered)
+      << "\nactor_bc_keep_demos: " << yes(config.sac.actor_bc_keep_demos)
       << (grasps ? "\ngrasp_hold_steps: " + std::to_string(task_config.grasp_hold_steps)
                  : std::string())
       << "\nseed: " << args.seed << "\n";

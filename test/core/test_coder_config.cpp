@@ -52,6 +52,7 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_EQ(c.sac.actor_bc_demos_only, d.sac.actor_bc_demos_only);
   EXPECT_EQ(c.sac.actor_bc_rewarded_only, d.sac.actor_bc_rewarded_only);
   EXPECT_EQ(c.sac.actor_bc_unfiltered, d.sac.actor_bc_unfiltered);
+  EXPECT_EQ(c.sac.actor_bc_keep_demos, d.sac.actor_bc_keep_demos);
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {

@@ -595,6 +595,53 @@ TEST_F(SacAgentTest, WithoutItsFilterTheCloningTermCopiesActionsTheCriticRatesLo
   EXPECT_GT(unfiltered, filtered + 0.1F);  // 0.50 measured
 }
 
+TEST_F(SacAgentTest, KeepingTheDemosClonesThemEvenWhereTheCriticRatesThemLower) {
+  // The batch of the test above, with one half flagged as demos. The unpaid
+  // half, the opposite action, is what the critic comes to rate below the
+  // policy's own: flagged as demos, the filter passes it under
+  // sac.actor_bc_keep_demos and the term pulls the actor away from the
+  // taught action; without that setting the filter drops it as before.
+  const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
+  auto run = [&](bool keep, bool unpaid_are_demos, double* share) {
+    core::CoderConfig c = tinyConfig(9);
+    c.sac.actor_bc_weight = 0.4;
+    c.sac.actor_bc_keep_demos = keep;
+    SacAgent agent(c);
+    DotBandit task(32, 9);
+    for (int i = 0; i < 300; ++i) {
+      Batch b = task.batch(32);
+      b.is_demo.assign(static_cast<std::size_t>(b.size), 0);
+      for (int k = 0; k < b.size; ++k) {
+        const bool paid = k % 2 == 0;
+        const float sign = paid ? 1.0F : -1.0F;
+        for (int d = 0; d < 4; ++d) {
+          b.actions[4 * k + d] = sign * taught[d];
+        }
+        b.rewards[k] = paid ? 1.0F : 0.0F;
+        b.is_demo[static_cast<std::size_t>(k)] = paid != unpaid_are_demos ? 1 : 0;
+      }
+      const core::Metrics m = agent.update(b);
+      if (i % 2 == 0) {  // actor steps
+        *share = core::metric(m, "actor_bc_share");
+      }
+    }
+    return farthestFrom(taught, agent, task);
+  };
+  double filtered_share = 0.0;
+  double kept_share = 0.0;
+  double paid_kept_share = 0.0;
+  const float filtered = run(false, true, &filtered_share);
+  const float kept = run(true, true, &kept_share);
+  const float paid_kept = run(true, false, &paid_kept_share);
+  EXPECT_LE(filtered_share, 0.5);
+  EXPECT_GE(kept_share, 0.5) << "every demo transition is cloned";
+  // 0.30 and 0.50 measured (shares 0 and 1 at the last actor step).
+  EXPECT_GT(kept, filtered + 0.1F) << "filtered " << filtered << ", kept " << kept;
+  // Kept demos that are the paid half hold the actor on the taught action.
+  EXPECT_GE(paid_kept_share, 0.5);
+  EXPECT_LT(paid_kept, 0.35F) << "filtered " << filtered;  // 0.18 measured
+}
+
 TEST_F(SacAgentTest, TheCloningWeightFallsLinearlyOverItsDecayAndResumesWithTheAgent) {
   core::CoderConfig c = tinyConfig(3);
   c.sac.actor_bc_weight = 0.4;

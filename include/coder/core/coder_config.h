@@ -87,6 +87,11 @@ struct SacConfig {
   /// every batch action it may copy (a behaviour-regularising term, as in
   /// TD3+BC), however the critic rates them against the policy's own.
   bool actor_bc_unfiltered = false;
+  /// Whether the cloning term copies the batch's demo transitions whatever
+  /// the critic says and the agent's own only where the Q filter passes
+  /// them: the filter cannot switch the demos off when the critic comes to
+  /// overvalue the policy's own actions.
+  bool actor_bc_keep_demos = false;
 
   /// Upper bound of updates_per_step in the file and every override of it.
   static constexpr double kMaxUpdatesPerStep = 1000.0;
