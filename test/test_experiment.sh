@@ -467,6 +467,21 @@ out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1
   fail "settings: a run without run_settings.yaml did not resume: $out"
 grep -qF "resuming $dir: it has no run_settings.yaml" <<<"$out" &&
   grep -q "^training_episodes: 3$" "$dir/summary.yaml" || fail "settings unrecorded: $out"
+# A run recorded before run_settings.yaml gained actor_bc_keep_demos
+# learned without it: it resumes with the setting off, not with it on.
+dir=$scratch/settings_older
+cp -r "$scratch/rad" "$dir"
+sed -i '/^actor_bc_keep_demos:/d' "$dir/run_settings.yaml"
+out=$("$exe" "${common[@]}" --method rad --demo-fraction 0.5 --actor-bc-weight 0.3 --episodes 3 \
+  --run-dir "$dir" 2>&1) || fail "settings older: a record without actor_bc_keep_demos: $out"
+grep -q "^training_episodes: 3$" "$dir/summary.yaml" || fail "settings older: $out"
+dir=$scratch/settings_older_on
+cp -r "$scratch/coder" "$dir"
+sed -i '/^actor_bc_keep_demos:/d' "$dir/run_settings.yaml"
+status=0
+out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1) || status=$?
+[ "$status" -eq 1 ] && grep -qF "actor_bc_keep_demos (not recorded) at its start, true now" <<<"$out" ||
+  fail "settings older, kept demos: status $status: $out"
 echo "ok: a resume that would learn with other settings than the run's start is refused"
 # A new run in a directory whose replay a run killed before its first
 # checkpoint left (sim_revision.txt, no loop_state.txt) starts over, the

@@ -667,6 +667,13 @@ std::vector<std::pair<std::string, std::string>> settingLines(const std::string&
   return lines;
 }
 
+// Settings that run_settings.yaml gained after runs began to record it,
+// each with the value every run started before then learned with: such a
+// run resumes under a command that gives that value.
+const std::pair<const char*, const char*> kLaterSettings[] = {
+    {"actor_bc_keep_demos", "false"},
+};
+
 // A resumed run that will train on must learn with what it started with:
 // run_settings.yaml, written when it started, against this command's
 // settings. A run started before the record was kept is resumed unchecked.
@@ -686,6 +693,12 @@ void checkRunSettings(const std::string& run_dir, const std::string& settings) {
   std::string differences;
   for (const auto& [key, value] : ours) {
     const auto it = started.find(key);
+    if (it == started.end() &&
+        std::any_of(std::begin(kLaterSettings), std::end(kLaterSettings), [&](const auto& later) {
+          return key == later.first && value == later.second;
+        })) {
+      continue;  // recorded before the setting existed, and learning as it did then
+    }
     const std::string then = it == started.end() ? "(not recorded)" : it->second;
     if (then != value) {
       differences += "; " + key + " " + then + " at its start, " + value + " now";
