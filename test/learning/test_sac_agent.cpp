@@ -47,6 +47,43 @@ float farthestFrom(const SacAgent::ActionArray& taught, SacAgent& agent, DotBand
   return worst;
 }
 
+// Which half of each batch of halfPaidRun is flagged as demonstrations.
+enum class DemoHalf { kNone, kPaid, kUnpaid };
+
+// 300 updates of an agent of config `c` on batches whose even half takes
+// `taught` and is paid 1 and whose odd half takes the opposite action and
+// is paid 0, `demos` flagging one half as demonstrations (kNone leaves
+// batch.is_demo empty). Returns how far the deterministic action lands
+// from `taught` (farthestFrom); *share is the cloning term's share at the
+// last actor step.
+float halfPaidRun(const core::CoderConfig& c, const SacAgent::ActionArray& taught, DemoHalf demos,
+                  double* share) {
+  SacAgent agent(c);
+  DotBandit task(32, 9);
+  for (int i = 0; i < 300; ++i) {
+    Batch b = task.batch(32);
+    if (demos != DemoHalf::kNone) {
+      b.is_demo.assign(static_cast<std::size_t>(b.size), 0);
+    }
+    for (int k = 0; k < b.size; ++k) {
+      const bool paid = k % 2 == 0;
+      const float sign = paid ? 1.0F : -1.0F;
+      for (int d = 0; d < 4; ++d) {
+        b.actions[4 * k + d] = sign * taught[d];
+      }
+      b.rewards[k] = paid ? 1.0F : 0.0F;
+      if (demos != DemoHalf::kNone) {
+        b.is_demo[static_cast<std::size_t>(k)] = paid == (demos == DemoHalf::kPaid) ? 1 : 0;
+      }
+    }
+    const core::Metrics m = agent.update(b);
+    if (i % 2 == 0) {  // actor steps
+      *share = core::metric(m, "actor_bc_share");
+    }
+  }
+  return farthestFrom(taught, agent, task);
+}
+
 // The learning tests run in both precisions: bf16 convolutions must learn too.
 class SacAgentPrecisionTest : public SacAgentTest,
                               public ::testing::WithParamInterface<std::string> {
@@ -567,23 +604,7 @@ TEST_F(SacAgentTest, WithoutItsFilterTheCloningTermCopiesActionsTheCriticRatesLo
     core::CoderConfig c = tinyConfig(9);
     c.sac.actor_bc_weight = 0.4;
     c.sac.actor_bc_unfiltered = unfiltered;
-    SacAgent agent(c);
-    DotBandit task(32, 9);
-    for (int i = 0; i < 300; ++i) {
-      Batch b = task.batch(32);
-      for (int k = 0; k < b.size; ++k) {
-        const float sign = k % 2 == 0 ? 1.0F : -1.0F;
-        for (int d = 0; d < 4; ++d) {
-          b.actions[4 * k + d] = sign * taught[d];
-        }
-        b.rewards[k] = k % 2 == 0 ? 1.0F : 0.0F;
-      }
-      const core::Metrics m = agent.update(b);
-      if (i % 2 == 0) {  // actor steps
-        *share = core::metric(m, "actor_bc_share");
-      }
-    }
-    return farthestFrom(taught, agent, task);
+    return halfPaidRun(c, taught, DemoHalf::kNone, share);
   };
   double filtered_share = 0.0;
   double unfiltered_share = 0.0;
@@ -602,37 +623,18 @@ TEST_F(SacAgentTest, KeepingTheDemosClonesThemEvenWhereTheCriticRatesThemLower) 
   // sac.actor_bc_keep_demos and the term pulls the actor away from the
   // taught action; without that setting the filter drops it as before.
   const SacAgent::ActionArray taught{0.6F, -0.5F, 0.4F, -0.7F};
-  auto run = [&](bool keep, bool unpaid_are_demos, double* share) {
+  auto run = [&](bool keep, DemoHalf demos, double* share) {
     core::CoderConfig c = tinyConfig(9);
     c.sac.actor_bc_weight = 0.4;
     c.sac.actor_bc_keep_demos = keep;
-    SacAgent agent(c);
-    DotBandit task(32, 9);
-    for (int i = 0; i < 300; ++i) {
-      Batch b = task.batch(32);
-      b.is_demo.assign(static_cast<std::size_t>(b.size), 0);
-      for (int k = 0; k < b.size; ++k) {
-        const bool paid = k % 2 == 0;
-        const float sign = paid ? 1.0F : -1.0F;
-        for (int d = 0; d < 4; ++d) {
-          b.actions[4 * k + d] = sign * taught[d];
-        }
-        b.rewards[k] = paid ? 1.0F : 0.0F;
-        b.is_demo[static_cast<std::size_t>(k)] = paid != unpaid_are_demos ? 1 : 0;
-      }
-      const core::Metrics m = agent.update(b);
-      if (i % 2 == 0) {  // actor steps
-        *share = core::metric(m, "actor_bc_share");
-      }
-    }
-    return farthestFrom(taught, agent, task);
+    return halfPaidRun(c, taught, demos, share);
   };
   double filtered_share = 0.0;
   double kept_share = 0.0;
   double paid_kept_share = 0.0;
-  const float filtered = run(false, true, &filtered_share);
-  const float kept = run(true, true, &kept_share);
-  const float paid_kept = run(true, false, &paid_kept_share);
+  const float filtered = run(false, DemoHalf::kUnpaid, &filtered_share);
+  const float kept = run(true, DemoHalf::kUnpaid, &kept_share);
+  const float paid_kept = run(true, DemoHalf::kPaid, &paid_kept_share);
   EXPECT_LE(filtered_share, 0.5);
   EXPECT_GE(kept_share, 0.5) << "every demo transition is cloned";
   // 0.30 and 0.50 measured (shares 0 and 1 at the last actor step).
