@@ -30,6 +30,8 @@ actor:
 
 critic:
   hidden_dim: 1024   # two hidden layers per Q head [1, 16384]
+  layer_norm: false  # LayerNorm on each hidden layer of the Q heads (off, as the paper; a probe
+                     # for critics that overestimate at many updates per step: docs/RESULTS.md)
 
 sac:
   batch_size: 128

@@ -84,16 +84,19 @@ done
 # The CoDER run also overrides the critic's learning rate, target rate and
 # target bound, the actor's learning rate and its cloning term (with a decay
 # far longer than the run, so every row clones, demos of rewarded episodes
-# only, without the Q filter, the demos kept past it); the runs that resume
-# copies of it give the same options (coder_run).
+# only, without the Q filter, the demos kept past it) and puts LayerNorm in
+# the critic; the runs that resume copies of it give the same options
+# (coder_run).
 coder_overrides=(--critic-lr 0.0005 --critic-tau 0.02 --actor-lr 0.0002 --critic-target-max 50
   --actor-bc-weight 0.4 --actor-bc-decay-updates 100000 --actor-bc-demos-only
-  --actor-bc-rewarded-only --actor-bc-unfiltered --actor-bc-keep-demos)
+  --actor-bc-rewarded-only --actor-bc-unfiltered --actor-bc-keep-demos --critic-layer-norm)
 coder_run=(--method coder --demo-fraction 0.5 "${coder_overrides[@]}")
 for method in coder rad bc; do
   dir=$scratch/$method
-  # RAD and BC are given the cloning term too: they run without it and say so.
+  # RAD and BC are given the cloning term too, and BC the critic's
+  # LayerNorm: they run without them and say so.
   overrides=(--actor-bc-weight 0.3)
+  [ "$method" != bc ] || overrides+=(--critic-layer-norm)
   [ "$method" != coder ] || overrides=("${coder_overrides[@]}")
   "$exe" "${common[@]}" --method "$method" --demo-fraction 0.5 "${overrides[@]}" --run-dir "$dir" \
     > "$dir.log" 2>&1 ||
@@ -122,6 +125,9 @@ for m in rad bc; do
   grep -q "^coder_experiment: warning: --actor-bc-weight 0.3 does not apply to this run (.*--method $m runs without it); it uses 0$" \
     "$scratch/$m.log" || fail "$m: no warning that --actor-bc-weight does not apply"
 done
+grep -q "^coder_experiment: warning: the critic's LayerNorm .* does not apply to BC, which trains no critic$" \
+  "$scratch/bc.log" || fail "bc: no warning that --critic-layer-norm does not apply"
+! grep -q "LayerNorm" "$scratch/rad.log" "$scratch/coder.log" || fail "coder or rad warned of the LayerNorm"
 [ "$(grep -c '^demo,' "$scratch/coder/episodes.csv")" = 2 ] || fail "coder: expected 2 demo episodes"
 [ "$(grep -c '^demo,' "$scratch/rad/episodes.csv" || true)" = 0 ] || fail "rad: has demos"
 [ -s "$scratch/coder/pretrain.csv" ] || fail "coder: no pre-training log"
@@ -158,7 +164,10 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_unfiltered: true$" "$scratch/coder/summary.yaml" &&
   grep -q "^actor_bc_unfiltered: false$" "$scratch/rad/summary.yaml" &&
   grep -q "^actor_bc_keep_demos: true$" "$scratch/coder/summary.yaml" &&
-  grep -q "^actor_bc_keep_demos: false$" "$scratch/rad/summary.yaml" ||
+  grep -q "^actor_bc_keep_demos: false$" "$scratch/rad/summary.yaml" &&
+  grep -q "^critic_layer_norm: true$" "$scratch/coder/summary.yaml" &&
+  grep -q "^critic_layer_norm: false$" "$scratch/rad/summary.yaml" &&
+  grep -q "^critic_layer_norm: false$" "$scratch/bc/summary.yaml" ||
   fail "summary.yaml does not give the critic and actor settings in effect"
 # Without --run-dir a run is named after its task, method, demos, precision
 # and overrides, the overrides in a fixed order whatever the command line's
@@ -166,13 +175,13 @@ grep -q "^critic_lr: 0.0005$" "$scratch/coder/summary.yaml" &&
 mkdir -p "$scratch/named"
 (cd "$scratch/named" &&
   "$exe" --task reach --method rad --episodes 0 --final-eval 0 --config "$src/test/data/smoke_coder.yaml" \
-    --actor-bc-keep-demos --actor-bc-unfiltered --actor-bc-rewarded-only --actor-bc-demos-only \
-    --actor-bc-decay-updates 500 \
+    --critic-layer-norm --actor-bc-keep-demos --actor-bc-unfiltered --actor-bc-rewarded-only \
+    --actor-bc-demos-only --actor-bc-decay-updates 500 \
     --actor-lr 0.0002 --precision fp32 --critic-tau 0.02 --updates-per-step 2 > log 2>&1) ||
   { cat "$scratch/named/log"; fail "run without --run-dir exited non-zero"; }
-[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_s0/summary.yaml" ] ||
+[ -s "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_cln_s0/summary.yaml" ] ||
   fail "default run directory not named as before: $(ls "$scratch/named/runs")"
-grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_s0/summary.yaml" ||
+grep -q "^actor_lr: 0.0002$" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_cln_s0/summary.yaml" ||
   fail "default-named run: summary.yaml does not give actor_lr 0.0002"
 grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   fail "run with --final-eval 0: no 'no final evaluation' line in $(cat "$scratch/named/log")"
@@ -184,7 +193,7 @@ grep -q "^done: no final evaluation (--final-eval 0)" "$scratch/named/log" ||
   { cat "$scratch/named/log.pickup"; fail "pickup run with --grasp-hold-steps exited non-zero"; }
 grep -q "^grasp_hold_steps: 0$" "$scratch/named/runs/pickup_rad_d0_nopre_ghs0_s0/summary.yaml" ||
   fail "--grasp-hold-steps 0: no run pickup_rad_d0_nopre_ghs0_s0 saying so: $(ls "$scratch/named/runs")"
-! grep -q "^grasp_hold_steps:" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_s0/summary.yaml" ||
+! grep -q "^grasp_hold_steps:" "$scratch/named/runs/reach_rad_d0_nopre_fp32_ups2_ctau0.02_alr0.0002_abcd500_abcdemos_abcrew_abcunf_abckeep_cln_s0/summary.yaml" ||
   fail "reach: summary.yaml gives a grasp hold"
 # CoDER with no demos and pre-training on has nothing to pre-train on: it is
 # refused before a run directory is made.
@@ -467,21 +476,22 @@ out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1
   fail "settings: a run without run_settings.yaml did not resume: $out"
 grep -qF "resuming $dir: it has no run_settings.yaml" <<<"$out" &&
   grep -q "^training_episodes: 3$" "$dir/summary.yaml" || fail "settings unrecorded: $out"
-# A run recorded before run_settings.yaml gained actor_bc_keep_demos
-# learned without it: it resumes with the setting off, not with it on.
+# A run recorded before run_settings.yaml gained actor_bc_keep_demos and
+# critic_layer_norm learned without them: it resumes with them off, not on.
 dir=$scratch/settings_older
 cp -r "$scratch/rad" "$dir"
-sed -i '/^actor_bc_keep_demos:/d' "$dir/run_settings.yaml"
+sed -i '/^actor_bc_keep_demos:/d; /^critic_layer_norm:/d' "$dir/run_settings.yaml"
 out=$("$exe" "${common[@]}" --method rad --demo-fraction 0.5 --actor-bc-weight 0.3 --episodes 3 \
   --run-dir "$dir" 2>&1) || fail "settings older: a record without actor_bc_keep_demos: $out"
 grep -q "^training_episodes: 3$" "$dir/summary.yaml" || fail "settings older: $out"
 dir=$scratch/settings_older_on
 cp -r "$scratch/coder" "$dir"
-sed -i '/^actor_bc_keep_demos:/d' "$dir/run_settings.yaml"
+sed -i '/^actor_bc_keep_demos:/d; /^critic_layer_norm:/d' "$dir/run_settings.yaml"
 status=0
 out=$("$exe" "${common[@]}" "${coder_run[@]}" --episodes 3 --run-dir "$dir" 2>&1) || status=$?
-[ "$status" -eq 1 ] && grep -qF "actor_bc_keep_demos (not recorded) at its start, true now" <<<"$out" ||
-  fail "settings older, kept demos: status $status: $out"
+[ "$status" -eq 1 ] && grep -qF "actor_bc_keep_demos (not recorded) at its start, true now" <<<"$out" &&
+  grep -qF "critic_layer_norm (not recorded) at its start, true now" <<<"$out" ||
+  fail "settings older, kept demos and the critic's LayerNorm: status $status: $out"
 echo "ok: a resume that would learn with other settings than the run's start is refused"
 # A new run in a directory whose replay a run killed before its first
 # checkpoint left (sim_revision.txt, no loop_state.txt) starts over, the

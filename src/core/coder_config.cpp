@@ -69,7 +69,9 @@ CoderConfig CoderConfig::parse(const YamlReader& reader) {
     throw ConfigError(actor.describe("log_std_min") + ": must be below log_std_max");
   }
 
-  reader.section("critic").read("hidden_dim", &c.critic.hidden_dim, 1, 16384);
+  const YamlReader critic = reader.section("critic");
+  critic.read("hidden_dim", &c.critic.hidden_dim, 1, 16384);
+  critic.read("layer_norm", &c.critic.layer_norm);
 
   const YamlReader sac = reader.section("sac");
   sac.read("batch_size", &c.sac.batch_size, 1, 65536);

@@ -60,14 +60,23 @@ torch::Tensor ProjectionImpl::forward(const torch::Tensor& features) {
   return norm_->forward(y.to(torch::kFloat));
 }
 
-QHeadImpl::QHeadImpl(int feature_dim, int action_dim, int hidden_dim)
+QHeadImpl::QHeadImpl(int feature_dim, int action_dim, int hidden_dim, bool layer_norm)
     : l1_(register_module("l1", torch::nn::Linear(feature_dim + action_dim, hidden_dim))),
       l2_(register_module("l2", torch::nn::Linear(hidden_dim, hidden_dim))),
-      l3_(register_module("l3", torch::nn::Linear(hidden_dim, 1))) {}
+      l3_(register_module("l3", torch::nn::Linear(hidden_dim, 1))) {
+  if (layer_norm) {
+    // Registered after l1-l3, so the heads without them keep their names
+    // and their parameter order.
+    n1_ = register_module("n1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({hidden_dim})));
+    n2_ = register_module("n2", torch::nn::LayerNorm(torch::nn::LayerNormOptions({hidden_dim})));
+  }
+}
 
 torch::Tensor QHeadImpl::forward(const torch::Tensor& features, const torch::Tensor& action) {
-  torch::Tensor x = torch::relu(l1_->forward(torch::cat({features, action}, 1)));
-  x = torch::relu(l2_->forward(x));
+  torch::Tensor x = l1_->forward(torch::cat({features, action}, 1));
+  x = torch::relu(n1_ ? n1_->forward(x) : x);
+  x = l2_->forward(x);
+  x = torch::relu(n2_ ? n2_->forward(x) : x);
   return l3_->forward(x);
 }
 

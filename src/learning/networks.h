@@ -58,14 +58,16 @@ class ProjectionImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Projection);
 
-/// One Q head: (feature + action) -> hidden -> hidden -> 1.
+/// One Q head: (feature + action) -> hidden -> hidden -> 1, ReLU between;
+/// with `layer_norm`, a LayerNorm on each hidden layer before its ReLU.
 class QHeadImpl : public torch::nn::Module {
  public:
-  QHeadImpl(int feature_dim, int action_dim, int hidden_dim);
+  QHeadImpl(int feature_dim, int action_dim, int hidden_dim, bool layer_norm);
   torch::Tensor forward(const torch::Tensor& features, const torch::Tensor& action);
 
  private:
   torch::nn::Linear l1_{nullptr}, l2_{nullptr}, l3_{nullptr};
+  torch::nn::LayerNorm n1_{nullptr}, n2_{nullptr};  // null without layer_norm
 };
 TORCH_MODULE(QHead);
 

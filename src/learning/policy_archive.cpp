@@ -26,6 +26,18 @@ std::vector<std::pair<std::string, double*>> doubleFields(core::CoderConfig* c) 
           {"actor.log_std_max", &c->actor.log_std_max}};
 }
 
+// Yes/no shape fields added after the first files were written. One is
+// written only when on, so a file without it is one written with it off,
+// or before it existed (when it was always off): both read as off.
+std::vector<std::pair<std::string, bool*>> optionalFlags(core::CoderConfig* c) {
+  return {{"critic.layer_norm", &c->critic.layer_norm}};
+}
+
+bool readFlag(torch::serialize::InputArchive* archive, const std::string& key) {
+  c10::IValue value;
+  return archive->try_read(key, value) && value.toInt() != 0;
+}
+
 c10::IValue readValue(torch::serialize::InputArchive* archive, const std::string& key,
                       const std::string& source) {
   c10::IValue value;
@@ -57,6 +69,11 @@ void writeShape(torch::serialize::OutputArchive* archive, const core::CoderConfi
   for (const auto& f : doubleFields(&c)) {
     archive->write("shape." + f.first, c10::IValue(*f.second));
   }
+  for (const auto& f : optionalFlags(&c)) {
+    if (*f.second) {
+      archive->write("shape." + f.first, c10::IValue(static_cast<std::int64_t>(1)));
+    }
+  }
 }
 
 void checkShape(torch::serialize::InputArchive* archive, const core::CoderConfig& config,
@@ -76,6 +93,14 @@ void checkShape(torch::serialize::InputArchive* archive, const core::CoderConfig
                   std::to_string(*f.second) + " in the configuration");
     }
   }
+  for (const auto& f : optionalFlags(&c)) {
+    const bool stored = readFlag(archive, "shape." + f.first);
+    if (stored != *f.second) {
+      const auto word = [](bool on) { return on ? std::string("true") : std::string("false"); };
+      throw Error(source + ": " + f.first + " is " + word(stored) + " in the file but " +
+                  word(*f.second) + " in the configuration");
+    }
+  }
 }
 
 void readShape(torch::serialize::InputArchive* archive, core::CoderConfig* config,
@@ -85,6 +110,9 @@ void readShape(torch::serialize::InputArchive* archive, core::CoderConfig* confi
   }
   for (const auto& f : doubleFields(config)) {
     *f.second = readValue(archive, "shape." + f.first, source).toDouble();
+  }
+  for (const auto& f : optionalFlags(config)) {
+    *f.second = readFlag(archive, "shape." + f.first);
   }
 }
 

@@ -94,13 +94,13 @@ struct SacAgent::Impl {
     const int feat = cfg.encoder.feature_dim;
     trunk = ConvTrunk(channels, crop, cfg.encoder);
     critic_proj = Projection(trunk->outFeatures(), feat);
-    q1 = QHead(feat, kActionDim, cfg.critic.hidden_dim);
-    q2 = QHead(feat, kActionDim, cfg.critic.hidden_dim);
+    q1 = QHead(feat, kActionDim, cfg.critic.hidden_dim, cfg.critic.layer_norm);
+    q2 = QHead(feat, kActionDim, cfg.critic.hidden_dim, cfg.critic.layer_norm);
     actor = Actor(trunk->outFeatures(), kActionDim, cfg);
     target_trunk = ConvTrunk(channels, crop, cfg.encoder);
     target_proj = Projection(trunk->outFeatures(), feat);
-    target_q1 = QHead(feat, kActionDim, cfg.critic.hidden_dim);
-    target_q2 = QHead(feat, kActionDim, cfg.critic.hidden_dim);
+    target_q1 = QHead(feat, kActionDim, cfg.critic.hidden_dim, cfg.critic.layer_norm);
+    target_q2 = QHead(feat, kActionDim, cfg.critic.hidden_dim, cfg.critic.layer_norm);
     for (torch::nn::Module* m : onlineModules()) {
       initWeights(*m);
       m->to(device);
@@ -556,6 +556,13 @@ void SacAgent::save(const std::string& path) const {
   std::ostringstream bytes;
   archive.save_to(bytes);
   core::AtomicFile::write(path, bytes.str());
+}
+
+core::CoderConfig SacAgent::withShapeOf(const std::string& path, core::CoderConfig config) {
+  torch::serialize::InputArchive archive =
+      openArchive(path, kCheckpointFormat, torch::Device(torch::kCPU));
+  readShape(&archive, &config, path);
+  return config;
 }
 
 void SacAgent::load(const std::string& path) {

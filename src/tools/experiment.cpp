@@ -7,6 +7,7 @@
 //                    [--actor-lr 5e-4] [--critic-target-max 100] [--actor-bc-weight 0.4]
 //                    [--actor-bc-decay-updates 12000] [--actor-bc-demos-only]
 //                    [--actor-bc-rewarded-only] [--actor-bc-unfiltered] [--actor-bc-keep-demos]
+//                    [--critic-layer-norm]
 //                    [--grasp-hold-steps 0] (pickup and move: how long the scripted
 //                    expert of the demos holds the closed gripper still before lifting)
 //                    (each such override also names the default run dir)
@@ -144,6 +145,8 @@ const Switch kSwitches[] = {
      [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_unfiltered; }},
     {"--actor-bc-keep-demos", "abckeep",
      [](coder::core::CoderConfig& c) -> bool& { return c.sac.actor_bc_keep_demos; }},
+    {"--critic-layer-norm", "cln",
+     [](coder::core::CoderConfig& c) -> bool& { return c.critic.layer_norm; }},
 };
 constexpr std::size_t kSwitchCount = sizeof(kSwitches) / sizeof(kSwitches[0]);
 
@@ -174,8 +177,9 @@ const char* const kUsage =
     "[--updates-per-step X] [--demo-fraction F] [--critic-lr X] [--critic-tau X] [--actor-lr X] "
     "[--critic-target-max X] [--actor-bc-weight X] [--actor-bc-decay-updates N] "
     "[--actor-bc-demos-only] [--actor-bc-rewarded-only] [--actor-bc-unfiltered] "
-    "[--actor-bc-keep-demos] [--grasp-hold-steps N] [--run-dir D] [--eval-every N] "
-    "[--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] [--threads N]\n";
+    "[--actor-bc-keep-demos] [--critic-layer-norm] [--grasp-hold-steps N] [--run-dir D] "
+    "[--eval-every N] [--eval-episodes N] [--final-eval N] [--checkpoint-every N] [--config F] "
+    "[--threads N]\n";
 
 // The entry of kSwitches for an option, or null.
 const Switch* findSwitch(const std::string& option) {
@@ -627,6 +631,7 @@ std::string runSettingsText(const Args& args, const coder::core::CoderConfig& co
       << "\nactor_bc_rewarded_only: " << yes(config.sac.actor_bc_rewarded_only)
       << "\nactor_bc_unfiltered: " << yes(config.sac.actor_bc_unfiltered)
       << "\nactor_bc_keep_demos: " << yes(config.sac.actor_bc_keep_demos)
+      << "\ncritic_layer_norm: " << yes(config.critic.layer_norm)
       << (grasps ? "\ngrasp_hold_steps: " + std::to_string(task_config.grasp_hold_steps)
                  : std::string())
       << "\nseed: " << args.seed << "\n";
@@ -672,6 +677,7 @@ std::vector<std::pair<std::string, std::string>> settingLines(const std::string&
 // run resumes under a command that gives that value.
 const std::pair<const char*, const char*> kLaterSettings[] = {
     {"actor_bc_keep_demos", "false"},
+    {"critic_layer_norm", "false"},
 };
 
 // A resumed run that will train on must learn with what it started with:
@@ -795,6 +801,13 @@ int main(int argc, char** argv) {
                  "the cloning term is CoDER's; --method " + args.method + " runs without it");
       config.sac.actor_bc_weight = 0.0;
     }
+    // BC trains no critic: its summary.yaml says the critic's LayerNorm is off.
+    if (args.method == "bc" && config.critic.layer_norm) {
+      std::fprintf(stderr,
+                   "coder_experiment: warning: the critic's LayerNorm (--critic-layer-norm or "
+                   "critic.layer_norm) does not apply to BC, which trains no critic\n");
+      config.critic.layer_norm = false;
+    }
     if (args.threads > 0) {
       config.threads = args.threads;
     }
@@ -839,14 +852,17 @@ int main(int argc, char** argv) {
     if (resuming) {
       state_text = coder::core::AtomicFile::read(state_path);
       state = LoopState::fromText(state_text, state_path);
-      agent.load(args.run_dir + "/checkpoint.pt");
     }
     const bool extending =
         resuming && state.finished && args.method != "bc" && args.episodes > state.episode;
+    // A finished run that is only looked up is left as it is: its checkpoint
+    // is not read, so a command with other network settings may look it up.
+    const bool training_on = resuming && (!state.finished || extending);
     const std::string settings = runSettingsText(args, config, options, task_config, grasps);
-    if (resuming && (!state.finished || extending)) {
+    if (training_on) {
       checkSceneRevision(args.run_dir);  // before the replay is opened, and maybe cut
       checkRunSettings(args.run_dir, settings);
+      agent.load(args.run_dir + "/checkpoint.pt");
     }
     if (!resuming) {
       refuseForeignReplay(args.run_dir);
@@ -866,9 +882,11 @@ int main(int argc, char** argv) {
       std::printf("replay recovery: %s\n", line.c_str());
     }
     if (resuming) {
-      std::printf("resuming %s: episode %d, %lld updates, %llu transitions in the replay\n",
-                  args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
-                  static_cast<unsigned long long>(buffer.size()));
+      if (training_on) {
+        std::printf("resuming %s: episode %d, %lld updates, %llu transitions in the replay\n",
+                    args.run_dir.c_str(), state.episode, static_cast<long long>(agent.updates()),
+                    static_cast<unsigned long long>(buffer.size()));
+      }
       if (extending) {
         std::printf(
             "extending %s: it finished after %d training episodes; training on to %d, then a "

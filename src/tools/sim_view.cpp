@@ -6,7 +6,8 @@
 // Writes <out>.png (a contact sheet: both cameras side by side, every Nth
 // step) and <out>.avi (every step), and prints the episode's outcome. A
 // policy file (as the learner publishes it) or a training checkpoint acts
-// deterministically, as in evaluation episodes. --trace also writes a CSV
+// deterministically, as in evaluation episodes (a checkpoint's networks are
+// built with the sizes it records, whatever --config says). --trace also writes a CSV
 // with a row per step: the action, the TCP and finger aperture, the task's
 // goal, every free object's position, the success detector, the reward, and
 // (with --checkpoint) q: the critic's min(Q1, Q2) of the step's observation
@@ -220,7 +221,9 @@ int main(int argc, char** argv) {
     std::unique_ptr<coder::learning::Policy> trained_policy;
     std::unique_ptr<coder::learning::SacAgent> agent;
     if (!checkpoint.empty()) {
-      coder::core::CoderConfig config = coder::core::CoderConfig::load(config_path);
+      // The networks as the checkpoint has them, whatever the config file says.
+      coder::core::CoderConfig config = coder::learning::SacAgent::withShapeOf(
+          checkpoint, coder::core::CoderConfig::load(config_path));
       config.precision = "fp32";  // acting is fp32 in the learner either way
       coder::learning::TorchRuntime::configure(1);
       agent = std::make_unique<coder::learning::SacAgent>(config);

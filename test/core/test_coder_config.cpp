@@ -53,6 +53,15 @@ TEST(CoderConfig, ShippedFileMatchesTheMethodDefaults) {
   EXPECT_EQ(c.sac.actor_bc_rewarded_only, d.sac.actor_bc_rewarded_only);
   EXPECT_EQ(c.sac.actor_bc_unfiltered, d.sac.actor_bc_unfiltered);
   EXPECT_EQ(c.sac.actor_bc_keep_demos, d.sac.actor_bc_keep_demos);
+  EXPECT_FALSE(c.critic.layer_norm);
+  EXPECT_EQ(c.critic.layer_norm, d.critic.layer_norm);
+}
+
+TEST(CoderConfig, ReadsTheCriticLayerNormAndRefusesANonBoolean) {
+  EXPECT_TRUE(CoderConfig::parse(YamlReader::fromString("critic:\n  layer_norm: true\n", "c.yaml"))
+                  .critic.layer_norm);
+  const std::string e = errorOf("critic:\n  layer_norm: 2\n");
+  EXPECT_NE(e.find("critic.layer_norm"), std::string::npos) << e;
 }
 
 TEST(CoderConfig, RejectsUnknownKeyNamingFileAndKey) {

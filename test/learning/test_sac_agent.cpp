@@ -478,30 +478,101 @@ TEST_F(SacAgentTest, NanInABatchIsRefusedAndWeightsStayUntouched) {
   EXPECT_EQ(agent.updates(), 0);
 }
 
+// The critic's mean value of 10 actions along x after 300 updates on
+// batches that all pay 1 and end their episodes, so that every TD target
+// is 1. *largest_target: the largest logged TD target (before any cap).
+double learnedValueOfAPaidEnd(const core::CoderConfig& c, double* largest_target) {
+  SacAgent agent(c);
+  DotBandit task(32, 8);
+  *largest_target = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    Batch b = task.batch(32);
+    b.rewards.assign(b.rewards.size(), 1.0F);
+    *largest_target = std::max(*largest_target, agent.update(b).at("max_target"));
+  }
+  double mean = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    const float dx = -0.9F + 0.2F * static_cast<float>(i);
+    mean += agent.criticValue(task.frame(i % 2 == 0), {dx, 0.0F, 0.0F, 0.0F}) / 10.0;
+  }
+  return mean;
+}
+
 TEST_F(SacAgentTest, CriticTargetMaxBoundsWhatTheCriticLearns) {
-  // Every transition pays 1 and ends its episode, so the TD target is 1: the
-  // critic learns 1 without a bound and the bound where it is lower.
+  // The critic learns the target of 1 without a bound and the bound where it
+  // is lower; the logged target is the one before the cap.
   auto learned = [](double bound) {
     core::CoderConfig c = tinyConfig(8);
     c.sac.critic_target_max = bound;
-    SacAgent agent(c);
-    DotBandit task(32, 8);
-    for (int i = 0; i < 300; ++i) {
-      Batch b = task.batch(32);
-      b.rewards.assign(b.rewards.size(), 1.0F);
-      // The logged target is the one before the cap.
-      EXPECT_DOUBLE_EQ(agent.update(b).at("max_target"), 1.0);
-    }
-    double mean = 0.0;
-    for (int i = 0; i < 10; ++i) {
-      const float dx = -0.9F + 0.2F * static_cast<float>(i);
-      mean += agent.criticValue(task.frame(i % 2 == 0), {dx, 0.0F, 0.0F, 0.0F}) / 10.0;
-    }
-    return mean;
+    double largest = 0.0;
+    const double value = learnedValueOfAPaidEnd(c, &largest);
+    EXPECT_DOUBLE_EQ(largest, 1.0) << "bound " << bound;
+    return value;
   };
   EXPECT_NEAR(learned(0.0), 1.0, 0.15);
   EXPECT_NEAR(learned(0.4), 0.4, 0.1);
   EXPECT_NEAR(learned(5.0), 1.0, 0.15);  // a bound above every target changes nothing
+}
+
+TEST_F(SacAgentTest, ACriticWithLayerNormLearnsItsTargetAndIsAnotherNetwork) {
+  core::CoderConfig plain = tinyConfig(8);
+  core::CoderConfig normed = plain;
+  normed.critic.layer_norm = true;
+  double largest = 0.0;
+  EXPECT_NEAR(learnedValueOfAPaidEnd(normed, &largest), 1.0, 0.15);
+  // Same seed, same weights of l1-l3: only the normalisation tells them apart.
+  DotBandit task(32, 8);
+  const auto obs = task.frame(true);
+  SacAgent a(plain);
+  SacAgent b(normed);
+  EXPECT_NE(a.criticValue(obs, {0.1F, 0.2F, 0.3F, 0.4F}),
+            b.criticValue(obs, {0.1F, 0.2F, 0.3F, 0.4F}));
+  EXPECT_EQ(a.act(obs, true), b.act(obs, true));  // the actor is untouched
+}
+
+TEST_F(SacAgentTest, ACheckpointKeepsTheCriticLayerNormAndRefusesTheOtherCritic) {
+  DotBandit task(32, 11);
+  core::CoderConfig normed = tinyConfig(4);
+  normed.critic.layer_norm = true;
+  SacAgent a(normed);
+  for (int i = 0; i < 5; ++i) {
+    a.update(task.batch(16));
+  }
+  const std::string with = tempPath("critic_ln.pt");
+  a.save(with);
+  core::CoderConfig other = normed;
+  other.seed = 5;
+  SacAgent b(other);
+  b.load(with);
+  const auto obs = task.frame(true);
+  EXPECT_EQ(a.criticValue(obs, {0.1F, 0.2F, 0.3F, 0.4F}),
+            b.criticValue(obs, {0.1F, 0.2F, 0.3F, 0.4F}));
+  SacAgent plain(tinyConfig(4));
+  const std::string without = tempPath("critic_plain.pt");
+  plain.save(without);
+  const auto refusal = [](SacAgent& agent, const std::string& path) {
+    try {
+      agent.load(path);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("loaded");
+  };
+  SacAgent plain_loader(tinyConfig(6));
+  EXPECT_EQ(refusal(plain_loader, with),
+            with + ": critic.layer_norm is true in the file but false in the configuration");
+  EXPECT_EQ(refusal(b, without),
+            without + ": critic.layer_norm is false in the file but true in the configuration");
+  // A file written without the LayerNorm (as every one before the option)
+  // loads into an agent without it.
+  EXPECT_EQ(refusal(plain_loader, without), "loaded");
+  // An agent built with a checkpoint's own shape loads it, whichever config
+  // it started from.
+  EXPECT_TRUE(SacAgent::withShapeOf(with, tinyConfig(6)).critic.layer_norm);
+  EXPECT_FALSE(SacAgent::withShapeOf(without, normed).critic.layer_norm);
+  SacAgent shaped(SacAgent::withShapeOf(with, tinyConfig(6)));
+  EXPECT_EQ(refusal(shaped, with), "loaded");
+  EXPECT_THROW(SacAgent::withShapeOf(tempPath("no_such_checkpoint.pt"), normed), Error);
 }
 
 TEST_F(SacAgentTest, TheCloningTermCopiesTheActionsTheCriticPrefersAndNoOthers) {

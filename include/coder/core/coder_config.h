@@ -29,6 +29,10 @@ struct ActorConfig {
 
 struct CriticConfig {
   int hidden_dim = 1024;
+  /// LayerNorm after each hidden layer of the Q heads (before the ReLU), so
+  /// that no input drives a head's features past unit scale (a probe for
+  /// critics that overestimate at many updates per step; off, as the paper).
+  bool layer_norm = false;
 };
 
 /// Soft Actor-Critic schedule and optimisers.

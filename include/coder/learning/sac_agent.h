@@ -78,6 +78,12 @@ class SacAgent : public core::Agent {
   /// (a configuration field, a missing entry) or that it is corrupt.
   void load(const std::string& path) override;
 
+  /// `config` with its network dimensions (image and crop sizes, cameras,
+  /// layer sizes, the critic's LayerNorm) replaced by those a save() at
+  /// `path` was written with, so that an agent built from it loads the file.
+  /// @throws Error naming the file where it is not a readable checkpoint.
+  static core::CoderConfig withShapeOf(const std::string& path, core::CoderConfig config);
+
   /// Compact policy (encoder convs + actor) that a Policy loads.
   std::vector<std::uint8_t> exportPolicy(std::uint64_t version) const;
 
