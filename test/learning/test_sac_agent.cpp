@@ -480,15 +480,19 @@ TEST_F(SacAgentTest, NanInABatchIsRefusedAndWeightsStayUntouched) {
 
 // The critic's mean value of 10 actions along x after 300 updates on
 // batches that all pay 1 and end their episodes, so that every TD target
-// is 1. *largest_target: the largest logged TD target (before any cap).
-double learnedValueOfAPaidEnd(const core::CoderConfig& c, double* largest_target) {
+// is 1. *smallest and *largest: the range of the largest TD target each
+// update logged (before any cap).
+double learnedValueOfAPaidEnd(const core::CoderConfig& c, double* smallest, double* largest) {
   SacAgent agent(c);
   DotBandit task(32, 8);
-  *largest_target = 0.0;
+  *smallest = std::numeric_limits<double>::infinity();
+  *largest = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < 300; ++i) {
     Batch b = task.batch(32);
     b.rewards.assign(b.rewards.size(), 1.0F);
-    *largest_target = std::max(*largest_target, agent.update(b).at("max_target"));
+    const double target = agent.update(b).at("max_target");
+    *smallest = std::min(*smallest, target);
+    *largest = std::max(*largest, target);
   }
   double mean = 0.0;
   for (int i = 0; i < 10; ++i) {
@@ -504,8 +508,11 @@ TEST_F(SacAgentTest, CriticTargetMaxBoundsWhatTheCriticLearns) {
   auto learned = [](double bound) {
     core::CoderConfig c = tinyConfig(8);
     c.sac.critic_target_max = bound;
+    double smallest = 0.0;
     double largest = 0.0;
-    const double value = learnedValueOfAPaidEnd(c, &largest);
+    const double value = learnedValueOfAPaidEnd(c, &smallest, &largest);
+    // Every update's logged target is 1.
+    EXPECT_DOUBLE_EQ(smallest, 1.0) << "bound " << bound;
     EXPECT_DOUBLE_EQ(largest, 1.0) << "bound " << bound;
     return value;
   };
@@ -518,8 +525,9 @@ TEST_F(SacAgentTest, ACriticWithLayerNormLearnsItsTargetAndIsAnotherNetwork) {
   core::CoderConfig plain = tinyConfig(8);
   core::CoderConfig normed = plain;
   normed.critic.layer_norm = true;
+  double smallest = 0.0;
   double largest = 0.0;
-  EXPECT_NEAR(learnedValueOfAPaidEnd(normed, &largest), 1.0, 0.15);
+  EXPECT_NEAR(learnedValueOfAPaidEnd(normed, &smallest, &largest), 1.0, 0.15);
   // Same seed, same weights of l1-l3: only the normalisation tells them apart.
   DotBandit task(32, 8);
   const auto obs = task.frame(true);
